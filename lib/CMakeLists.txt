@@ -32,7 +32,11 @@ hardpack_subsystem(voronoi DEPENDS hardpack_analysis CGAL::CGAL)
 # COIN-OR CLP (Debian coinor-libclp-dev) solves the jamming certificate's linear programs.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
-hardpack_subsystem(certify DEPENDS hardpack_analysis PkgConfig::CLP)
+# CHOLMOD (SuiteSparse, Debian libsuitesparse-dev) factorises its contact networks, through Eigen.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+hardpack_subsystem(certify DEPENDS hardpack_analysis PkgConfig::CLP ${CHOLMOD_LIBRARY})
+target_include_directories(hardpack_certify PUBLIC ${CHOLMOD_INCLUDE_DIR})
 # Exact jamming by sequential linear programming, on the certificate's LP pieces.
 hardpack_subsystem(jamming DEPENDS hardpack_certify)
 hardpack_subsystem(ls DEPENDS hardpack_edmd hardpack_analysis hardpack_io hardpack_jamming)

@@ -80,6 +80,15 @@ TEST_CASE("the default finish, N = 1000, 2D bidisperse and 3D monodisperse: cert
     CAPTURE(dimension);
     check_jammed(c.certificate);
     CHECK(c.certificate.network.backbone_contacts >= c.certificate.network.isostatic_contacts);
+    // The linear programs alone reach the same verdict as the rigidity proof that decided here.
+    CHECK(c.certificate.collective_method == "rigidity");
+    hardpack::JammingCertificateOptions programs_only;
+    programs_only.contact_tolerance = c.contact_tolerance;
+    programs_only.linear_algebra_first = false;
+    const JammingCertificate by_programs = hardpack::certify_jamming(c.packing, programs_only);
+    describe("the same, by the linear programs alone", by_programs);
+    CHECK(by_programs.collective_method == "linear_program");
+    check_jammed(by_programs);
   }
 }
 

@@ -14,7 +14,6 @@
 #include "core/random.hpp"
 
 namespace hardpack {
-namespace {
 
 std::uint32_t most_coordinated(const std::vector<std::uint8_t>& member, const std::vector<int>& coordination) {
   std::uint32_t best = 0;
@@ -22,8 +21,6 @@ std::uint32_t most_coordinated(const std::vector<std::uint8_t>& member, const st
     if (member[i] && (!member[best] || coordination[i] > coordination[best])) best = i;
   return best;
 }
-
-}  // namespace
 
 CollectiveJamming compute_collective_jamming(const Packing& packing, const std::vector<std::uint8_t>& member,
                                              const std::vector<int>& coordination,

@@ -52,9 +52,12 @@ struct CollectiveJamming {
   double seconds = 0;                        // wall time: pair search, program, every solve
 };
 
-// member[i] != 0 marks the backbone (rattlers out). The pinned particle is a backbone particle with
-// the highest coordination (contacts per particle), so that it lies in the rigid part when there is
-// one: pinning a floppy particle would let the rigid rest translate to the bound.
+// The particle to pin: a member with the highest coordination (contacts per particle), so that it
+// lies in the rigid part when there is one (pinning a floppy particle would let the rigid rest
+// translate to the bound).
+std::uint32_t most_coordinated(const std::vector<std::uint8_t>& member, const std::vector<int>& coordination);
+
+// member[i] != 0 marks the backbone (rattlers out); the pinned particle is most_coordinated's.
 CollectiveJamming compute_collective_jamming(const Packing& packing, const std::vector<std::uint8_t>& member,
                                              const std::vector<int>& coordination,
                                              const CollectiveJammingOptions& options = {});

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <ClpSimplex.hpp>
 #include <Eigen/Core>
@@ -22,10 +23,25 @@ std::vector<double> histogram_density(const std::vector<double>& values, double 
   return density;
 }
 
+// Sum over particles and axes of |net force|, and the largest net force on one particle.
+std::pair<double, double> net_force_residuals(const std::vector<BackbonePair>& contacts, const std::vector<double>& forces,
+                                              std::size_t particles, int d) {
+  Eigen::MatrixXd net = Eigen::MatrixXd::Zero(d, static_cast<Eigen::Index>(particles));
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const BackbonePair& pair = contacts[c];
+    for (int a = 0; a < d; ++a) {
+      net(a, pair.i) -= forces[c] * pair.normal[a];
+      net(a, pair.j) += forces[c] * pair.normal[a];
+    }
+  }
+  return {net.cwiseAbs().sum(), net.colwise().norm().maxCoeff()};
+}
+
 }  // namespace
 
 ForceBalance compute_force_balance(const Packing& packing, const std::vector<std::uint8_t>& member,
-                                   double contact_tolerance, const ForceBalanceOptions& options) {
+                                   double contact_tolerance, const ForceBalanceOptions& options,
+                                   const std::vector<double>& candidate) {
   const auto start = std::chrono::steady_clock::now();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const int d = packing.dimension;
@@ -64,26 +80,30 @@ ForceBalance compute_force_balance(const Packing& packing, const std::vector<std
     lp.add_entry(row, lp.add_column(0, lp_infinity, 1), -1);
   }
 
-  auto model = make_clp_model(lp);
-  // Every cost is >= 0 (0 on forces, 1 on residuals), so the slack basis with every column at zero is
-  // dual feasible: the dual simplex starts there (measured ~4x fewer iterations than the primal).
-  model->dual();
-  result.solved = model->isProvenOptimal();
-  const double* solution = model->primalColumnSolution();
-  result.forces.assign(solution, solution + contact_count);
+  // A candidate that is non-negative and balances to the solver's tolerance is an optimum of the
+  // program (residual zero): the program is not needed. Otherwise it decides.
+  if (candidate.size() == contact_count && std::all_of(candidate.begin(), candidate.end(), [](double f) { return f >= 0; }) &&
+      net_force_residuals(result.contacts, candidate, packing.size(), d).first / contacts <= lp_tolerance) {
+    result.forces = candidate;
+    result.solved = true;
+    result.method = "linear_algebra";
+  }
+  if (!result.solved) {
+    auto model = make_clp_model(lp);
+    // Every cost is >= 0 (0 on forces, 1 on residuals), so the slack basis with every column at zero
+    // is dual feasible: the dual simplex starts there (measured ~4x fewer iterations than the primal).
+    model->dual();
+    result.solved = model->isProvenOptimal();
+    const double* solution = model->primalColumnSolution();
+    result.forces.assign(solution, solution + contact_count);
+    result.method = "linear_program";
+  }
 
   // The residual from the forces themselves, not from the slacks, so that it holds whatever CLP's
   // tolerances let through.
-  Eigen::MatrixXd net = Eigen::MatrixXd::Zero(d, static_cast<Eigen::Index>(packing.size()));
-  for (std::size_t c = 0; c < contact_count; ++c) {
-    const BackbonePair& pair = result.contacts[c];
-    for (int a = 0; a < d; ++a) {
-      net(a, pair.i) -= result.forces[c] * pair.normal[a];
-      net(a, pair.j) += result.forces[c] * pair.normal[a];
-    }
-  }
-  result.residual_per_contact = result.solved ? net.cwiseAbs().sum() / contacts : nan;
-  result.largest_particle_residual = result.solved ? net.colwise().norm().maxCoeff() : nan;
+  const auto [residual_sum, largest_residual] = net_force_residuals(result.contacts, result.forces, packing.size(), d);
+  result.residual_per_contact = result.solved ? residual_sum / contacts : nan;
+  result.largest_particle_residual = result.solved ? largest_residual : nan;
   result.zero_force_contacts = static_cast<std::size_t>(
       std::count_if(result.forces.begin(), result.forces.end(), [](double f) { return f < 1e-9; }));
   result.force_density = histogram_density(result.forces, options.histogram_bin_width);

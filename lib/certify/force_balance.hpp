@@ -10,7 +10,11 @@
 //   minimise sum (r+ + r-)  subject to  sum_c f_c n_c(i) + r+_i - r-_i = 0 (each particle, each axis),
 //                                       mean f = 1.
 // The normalisation keeps the zero solution out and fixes the force unit to the mean force.
+// A candidate set of forces (the certificate's self-stress from the rigidity factorisation, seconds
+// at N = 1e4 where the program takes many minutes) is taken instead when it is non-negative and
+// balances to the solver's tolerance: it is then an optimum of the program, which need not run.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "certify/backbone_pairs.hpp"
@@ -33,13 +37,16 @@ struct ForceBalance {
                                          // hyperstatic network leaves some at zero)
   std::vector<double> force_density;     // P(f / <f>) on bins [k w, (k + 1) w), w the bin width
   double bin_width = 0;
-  bool solved = false;                   // CLP reported an optimal solution
+  bool solved = false;                   // an optimal solution: CLP's, or the candidate's
+  std::string method;                    // "linear_algebra" (the candidate) or "linear_program"
   double seconds = 0;                    // wall time of the solve
 };
 
 // member[i] != 0 marks the backbone; contacts are the backbone pairs with relative gap below
-// contact_tolerance (the rule the contact network used to find the backbone).
+// contact_tolerance (the rule the contact network used to find the backbone), in backbone_pairs'
+// order, which a candidate (one force per contact, mean 1) follows too.
 ForceBalance compute_force_balance(const Packing& packing, const std::vector<std::uint8_t>& member,
-                                   double contact_tolerance, const ForceBalanceOptions& options = {});
+                                   double contact_tolerance, const ForceBalanceOptions& options = {},
+                                   const std::vector<double>& candidate = {});
 
 }  // namespace hardpack

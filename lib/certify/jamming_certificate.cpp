@@ -1,7 +1,9 @@
 #include "certify/jamming_certificate.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "certify/sparse_lp.hpp"
@@ -20,8 +22,8 @@ void decide(JammingCertificate& c) {
   const std::size_t backbone = c.network.backbone_particles;
   const std::size_t unjammed = c.collective.unjammed_particles;
   const double residual = c.force_balance.residual_per_contact;
-  const bool all_solved = c.collective.objectives_solved == c.collective.objectives;
-  c.forces_balanced = c.force_balance.solved && residual <= c.options.force_tolerance;
+  const bool by_rigidity = c.collective_method == "rigidity";
+  const bool all_solved = by_rigidity || c.collective.objectives_solved == c.collective.objectives;
   c.collectively_jammed = backbone > 0 && all_solved && unjammed == 0;
   c.verdict = JammingVerdict::not_jammed;
   std::ostringstream reason;
@@ -58,8 +60,37 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   c.network_seconds = seconds_since(start);
   std::vector<std::uint8_t> backbone(packing.size());
   for (std::size_t i = 0; i < packing.size(); ++i) backbone[i] = !c.network.rattler[i];
-  c.force_balance = compute_force_balance(packing, backbone, options.contact_tolerance, options.force);
-  c.collective = compute_collective_jamming(packing, backbone, c.network.coordination, options.collective);
+  const bool any_backbone = c.network.backbone_particles > 0;
+  const std::uint32_t pinned = most_coordinated(backbone, c.network.coordination);
+  // Linear algebra first: the rigidity of the backbone's contact network and its self-stress.
+  if (options.linear_algebra_first && any_backbone)
+    c.rigidity = compute_contact_rigidity(packing, backbone_pairs(packing, backbone, options.contact_tolerance), backbone,
+                                          pinned, options.rigidity);
+  c.force_balance = compute_force_balance(packing, backbone, options.contact_tolerance, options.force, c.rigidity.self_stress);
+  const ForceBalance& f = c.force_balance;
+  c.forces_balanced = f.solved && f.residual_per_contact <= options.force_tolerance;
+  // The proof needs a network loaded everywhere by a balancing stress, and rigid. When the stress
+  // found leaves contacts unloaded (the program's vertex forces of a hyperstatic network), the
+  // loaded ones alone must be rigid: the unloaded ones only add constraints.
+  std::vector<BackbonePair> loaded;
+  for (std::size_t k = 0; k < f.contacts.size(); ++k)
+    if (f.forces[k] > options.positive_force) loaded.push_back(f.contacts[k]);
+  if (options.linear_algebra_first && c.forces_balanced && !loaded.empty() && loaded.size() < f.contacts.size())
+    c.rigidity = compute_contact_rigidity(packing, loaded, backbone, pinned, options.rigidity);
+  if (c.forces_balanced && c.rigidity.rigid && c.rigidity.contacts == loaded.size()) {
+    double widest_gap = 0;
+    for (const BackbonePair& pair : loaded) widest_gap = std::max(widest_gap, pair.surface_gap);
+    c.gap_motion = widest_gap / (options.collective.displacement_bound * packing.mean_diameter()) /
+                   std::sqrt(c.rigidity.smallest_eigenvalue);
+  }
+  if (c.forces_balanced && c.gap_motion < options.collective.unjammed_fraction) {
+    c.collective_method = "rigidity";
+    c.collective.unjammed.assign(packing.size(), 0);
+    c.collective.largest_displacement.assign(packing.size(), std::numeric_limits<double>::quiet_NaN());
+  } else {
+    c.collective_method = "linear_program";
+    c.collective = compute_collective_jamming(packing, backbone, c.network.coordination, options.collective);
+  }
   decide(c);
   c.total_seconds = seconds_since(start);
   return c;
@@ -84,12 +115,21 @@ nlohmann::json certificate_to_json(const JammingCertificate& c) {
         {"unjammed_particles", m.unjammed_particles}}},
       {"force_balance",
        {{"balanced", c.forces_balanced},
+        {"method", f.method},
         {"residual_per_contact", finite_or_null(f.residual_per_contact)},
         {"largest_particle_residual", finite_or_null(f.largest_particle_residual)},
         {"zero_force_contacts", f.zero_force_contacts},
         {"force_distribution", {{"bin_width", f.bin_width}, {"density", f.force_density}}}}},
+      {"rigidity",
+       {{"tried", c.options.linear_algebra_first && c.network.backbone_particles > 0},
+        {"rigid", c.rigidity.rigid},
+        {"contacts", c.rigidity.contacts},
+        {"degrees_of_freedom", c.rigidity.degrees_of_freedom},
+        {"smallest_eigenvalue", c.rigidity.smallest_eigenvalue},
+        {"gap_motion", finite_or_null(c.gap_motion)}}},
       {"collective_jamming",
        {{"collectively_jammed", c.collectively_jammed},
+        {"method", c.collective_method},
         {"pinned_particle", m.pinned},
         {"constrained_pairs", m.constrained_pairs},
         {"objectives", m.objectives},
@@ -98,6 +138,8 @@ nlohmann::json certificate_to_json(const JammingCertificate& c) {
       {"tolerances",
        {{"contact_tolerance", c.options.contact_tolerance},
         {"force_tolerance", c.options.force_tolerance},
+        {"positive_force", c.options.positive_force},
+        {"rigidity_eigenvalue_tolerance", c.options.rigidity.eigenvalue_tolerance},
         {"displacement_bound", c.options.collective.displacement_bound},
         {"displacement_bound_absolute", m.displacement_bound},
         {"unjammed_fraction_of_bound", c.options.collective.unjammed_fraction},
@@ -107,6 +149,7 @@ nlohmann::json certificate_to_json(const JammingCertificate& c) {
       {"seconds",
        {{"contact_network", c.network_seconds},
         {"force_balance", f.seconds},
+        {"rigidity", c.rigidity.seconds},
         {"collective_jamming", m.seconds},
         {"total", c.total_seconds}}}};
 }

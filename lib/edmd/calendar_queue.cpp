@@ -112,6 +112,12 @@ void CalendarQueue::heap_remove(std::uint32_t i) {
   sift_down(entries_[last].prev);
 }
 
+void CalendarQueue::heap_move(std::uint32_t i, double time) {
+  entries_[i].time = time;
+  sift_up(entries_[i].prev);
+  sift_down(entries_[i].prev);
+}
+
 void CalendarQueue::sift_up(std::uint32_t position) {
   const std::uint32_t i = heap_[position];
   while (position > 0) {

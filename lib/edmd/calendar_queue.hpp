@@ -22,6 +22,10 @@ class CalendarQueue {
 
   // Sets particle i's event time (infinity: no event), replacing its previous one.
   void update(std::uint32_t i, double time) {
+    if (where_[i] == Where::heap && time < std::numeric_limits<double>::infinity() && bucket_of(time) <= current_) {
+      heap_move(i, time);  // stays in the current bucket: one sift instead of a removal and an insertion
+      return;
+    }
     remove(i);
     insert(i, time);
   }
@@ -49,6 +53,7 @@ class CalendarQueue {
   void unlink_list(std::uint32_t& head, std::uint32_t i);
   void heap_push(std::uint32_t i);
   void heap_remove(std::uint32_t i);
+  void heap_move(std::uint32_t i, double time);
   void sift_up(std::uint32_t position);
   void sift_down(std::uint32_t position);
   void place(std::uint32_t position, std::uint32_t i) {

@@ -26,6 +26,9 @@
 
 namespace hardpack {
 
+// Up to this many particles the queue keeps every event in one bucket (see predict_all).
+inline constexpr std::size_t single_bucket_particles = 32;
+
 enum class EventKind : std::uint8_t { collision, stale, shell_exit, none };
 
 struct ProcessedEvent {
@@ -209,7 +212,8 @@ class EventDrivenMD {
 
   // Predicts every particle's event and refills the queue. The bucket width comes from the events
   // themselves (~4 events per bucket, the calendar spanning 2-4 mean event times), so the queue needs
-  // no history and restarts are reproducible.
+  // no history and restarts are reproducible. A few dozen particles share one bucket: its heap is then
+  // cheaper than turning a calendar of near-empty buckets (6 disks: 12 % of an enumeration trial).
   void predict_all() {
     const std::size_t n = particles_.size();
     std::vector<double> times(n);
@@ -220,7 +224,7 @@ class EventDrivenMD {
       if (times[i] < never) { sum += times[i]; ++finite; }
     }
     const double mean = finite ? sum / static_cast<double>(finite) : 1.0;
-    const double width = mean > 0 ? 4.0 * mean / static_cast<double>(n) : 1.0;
+    const double width = n <= single_bucket_particles ? never : mean > 0 ? 4.0 * mean / static_cast<double>(n) : 1.0;
     queue_.reset(n, width, n / 2);
     for (std::uint32_t i = 0; i < n; ++i) queue_.update(i, times[i]);
     kinetic_energy_ = 0;

@@ -3,7 +3,8 @@
 // each paired with the periodic image shift that brings it next to the point; with one or two cells
 // along an axis the same cell comes back under different shifts, so every nearby image is visited
 // once however small the box. A box of one cell (N = 3..16 in enumerations, side below two contact
-// distances) is queried pair by pair instead, each pair through at most two images per axis.
+// distances) is queried pair by pair instead: through the nearest image alone while the query radius
+// is at most half the box (the hot path of small-N sweeps), else through at most two images per axis.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -22,7 +23,7 @@ class PeriodicCellGrid {
   // Cells of side at least min_side where the box allows it (one cell along an axis otherwise).
   PeriodicCellGrid(const Vec<Dim>& box, double min_side, const std::vector<Vec<Dim>>& positions);
 
-  // Cells per axis for a given smallest side: as many as fit, at least one.
+  // Cells per axis for a given smallest side: as many as fit, or one where fewer than three fit.
   static IntVec<Dim> counts_for(const Vec<Dim>& box, double min_side);
 
   // Every image of every particle closer than this to a query point is visited.
@@ -64,6 +65,12 @@ class PeriodicCellGrid {
   bool any_in_stencil(const std::vector<Vec<Dim>>& positions, const Vec<Dim>& x, const Stencil& stencil,
                       int first, int last, Visitor&& visit) const;
 
+  // The one-cell box: particles j in [first, last), through their nearest image only (radius at
+  // most nearest_image_radius_: no other image can be within it).
+  template <class Visitor>
+  bool any_nearest_image(const std::vector<Vec<Dim>>& positions, const Vec<Dim>& x, std::uint32_t first,
+                         std::uint32_t last, Visitor&& visit) const;
+
   // The one-cell box: particles j in [first, last), through each image within radius.
   template <class Visitor>
   bool any_image(const std::vector<Vec<Dim>>& positions, const Vec<Dim>& x, std::uint32_t first,
@@ -75,6 +82,8 @@ class PeriodicCellGrid {
   IntVec<Dim> strides_;
   Vec<Dim> inverse_side_;
   double coverage_ = 0;
+  double nearest_image_radius_ = 0;
+  Vec<Dim> inverse_box_;
   std::vector<std::vector<std::uint32_t>> members_;
   std::vector<int> cell_of_particle_;
 };
@@ -84,6 +93,10 @@ PeriodicCellGrid<Dim>::PeriodicCellGrid(const Vec<Dim>& box, double min_side,
                                         const std::vector<Vec<Dim>>& positions)
     : box_(box), half_box_(box / 2), counts_(counts_for(box, min_side)) {
   coverage_ = box.minCoeff();
+  // Another image of j is at least L/2 away along some axis; the margin covers the round-off of
+  // forming the nearest image.
+  nearest_image_radius_ = half_box_.minCoeff() * (1 - 1e-12);
+  inverse_box_ = box.cwiseInverse();
   int total = 1;
   for (int a = 0; a < Dim; ++a) {
     inverse_side_[a] = counts_[a] / box[a];
@@ -104,7 +117,11 @@ PeriodicCellGrid<Dim>::PeriodicCellGrid(const Vec<Dim>& box, double min_side,
 template <int Dim>
 IntVec<Dim> PeriodicCellGrid<Dim>::counts_for(const Vec<Dim>& box, double min_side) {
   IntVec<Dim> counts;
-  for (int a = 0; a < Dim; ++a) counts[a] = std::max(1, static_cast<int>(std::floor(box[a] / min_side)));
+  // Two cells along an axis save nothing (the stencil's three visit both, one of them twice): one.
+  for (int a = 0; a < Dim; ++a) {
+    const int fit = static_cast<int>(std::floor(box[a] / min_side));
+    counts[a] = fit < 3 ? 1 : fit;
+  }
   return counts;
 }
 
@@ -175,6 +192,9 @@ template <int Dim>
 template <class Visitor>
 bool PeriodicCellGrid<Dim>::any_neighbour(const std::vector<Vec<Dim>>& positions, const Vec<Dim>& x,
                                           std::uint32_t self, double radius, Visitor&& visit) const {
+  if (single_cell() && radius <= nearest_image_radius_)
+    return any_nearest_image(positions, x, 0, self, visit) ||
+           any_nearest_image(positions, x, self + 1, positions.size(), visit);
   if (single_cell())
     return any_image(positions, x, 0, self, radius, visit) ||
            any_image(positions, x, self + 1, positions.size(), radius, visit);
@@ -204,6 +224,23 @@ void PeriodicCellGrid<Dim>::for_each_pair(const std::vector<Vec<Dim>>& positions
       if (j > i) visit(i, j, Vec<Dim>(positions[j] - positions[i]));
     any_in_stencil(positions, positions[i], stencil_of(cell), kCentre + 1, kStencil, visit_from_i);
   }
+}
+
+template <int Dim>
+template <class Visitor>
+bool PeriodicCellGrid<Dim>::any_nearest_image(const std::vector<Vec<Dim>>& positions, const Vec<Dim>& x,
+                                              std::uint32_t first, std::uint32_t last, Visitor&& visit) const {
+  // The number of box lengths to take off, round(d / L), by the add-and-subtract trick: whole vector
+  // operations, no branch (the sign of each component is a coin toss) and no scalar round trip
+  // through memory. Where it rounds otherwise than d > L/2 would (|d| within round-off of L/2), both
+  // images are farther than nearest_image_radius_, so no overlap test changes.
+  constexpr double kRounder = 0x1.8p52;  // 1.5 * 2^52: adding it rounds to an integer (round-to-nearest)
+  for (std::uint32_t j = first; j < last; ++j) {
+    const Vec<Dim> direct = positions[j] - x;
+    const Vec<Dim> turns = ((direct.cwiseProduct(inverse_box_).array() + kRounder) - kRounder).matrix();
+    if (visit(j, Vec<Dim>(direct - turns.cwiseProduct(box_)))) return true;
+  }
+  return false;
 }
 
 template <int Dim>

@@ -93,8 +93,9 @@ void print_row(const std::string& name, const std::string& value, const std::str
 int bench(const Arguments& args) {
   if (!args.empty() && args[0] == "accuracy") return bench_accuracy(args);
   if (!args.empty() && args[0] == "enumeration") return bench_enumeration(args);
+  if (!args.empty() && args[0] == "certify") return bench_certify(args);
   if (args.empty() || args[0] != "engine")
-    throw ValidationError("bench: expected 'bench engine|enumeration|accuracy [options]'");
+    throw ValidationError("bench: expected 'bench engine|enumeration|accuracy|certify [options]'");
   bool quick = false, large = false;
   for (std::size_t k = 1; k < args.size(); ++k) {
     if (args[k] == "--quick") quick = true;

@@ -20,6 +20,7 @@
 #include "enumeration/enumeration_document.hpp"
 #include "enumeration/enumeration_trials.hpp"
 #include "mc/run_mc_growth.hpp"
+#include "markdown_rows.hpp"
 #include "number_format.hpp"
 #include "provenance.hpp"
 #include "scene/scene.hpp"
@@ -122,21 +123,6 @@ std::pair<double, double> median_and_maximum(std::vector<double> values) {
 
 // NaN (undefined) as "-".
 std::string format(const char* fmt, double x) { return std::isnan(x) ? "-" : format_number(fmt, x); }
-
-void print_row(const std::vector<std::string>& cells) {
-  std::string line = "|";
-  for (const std::string& cell : cells) line += " " + cell + " |";
-  std::puts(line.c_str());
-  std::fflush(stdout);  // rows appear as they are measured
-}
-
-void print_header(const std::vector<std::string>& cells) {
-  print_row(cells);
-  std::string rule = "|";
-  for (std::size_t k = 0; k < cells.size(); ++k) rule += "---|";
-  std::puts(rule.c_str());
-}
-
 
 // A looser contact tolerance than MC's own, so that contacts still open after N_I iterations count.
 constexpr double open_contact_tolerance = 1e-2;

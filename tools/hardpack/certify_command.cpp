@@ -49,6 +49,7 @@ CertifyOptions parse(const Arguments& args) {
     else if (a == "--displacement-bound") o.certificate.collective.displacement_bound = number("--displacement-bound");
     else if (a == "--force-tolerance") o.certificate.force_tolerance = number("--force-tolerance");
     else if (a == "--objectives") o.certificate.collective.objectives = static_cast<int>(number("--objectives"));
+    else if (a == "--linear-programs") o.certificate.linear_algebra_first = false;
     else if (a == "--quiet" || a == "-q") o.quiet = true;
     else if (!a.empty() && a[0] == '-') throw ValidationError("unknown option " + a);
     else if (o.packing_path.empty()) o.packing_path = a;

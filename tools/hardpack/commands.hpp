@@ -15,6 +15,7 @@ int generate(const Arguments& args);
 int bench(const Arguments& args);
 int bench_enumeration(const Arguments& args);
 int bench_accuracy(const Arguments& args);
+int bench_certify(const Arguments& args);
 int enumerate(const Arguments& args);
 int merge(const Arguments& args);
 int convert(const Arguments& args);

@@ -45,9 +45,10 @@ commands:
                        cells, Song–Wang–Makse, the jamming certificate (N <= 2000 unless asked for);
                        JSON (stdout without -o), CSV, PNG plots
   certify PACKING.json [-o CERTIFICATE.json] [--forces FILE.csv] [--contact-tolerance X]
-                       [--displacement-bound X] [--force-tolerance X] [--objectives K] [--quiet]
-                       is it jammed? contact forces (linear program), collective jamming (Donev et al.),
-                       verdict; JSON (stdout without -o)
+                       [--displacement-bound X] [--force-tolerance X] [--objectives K] [--linear-programs] [--quiet]
+                       is it jammed? contact forces, collective jamming (a rigidity proof, else the linear
+                       program of Donev et al.), verdict; JSON (stdout without -o); --linear-programs: skip
+                       the linear algebra and solve the programs
   bench engine [--quick] [--large]
                        event-engine speed table (collisions/s, queues, memory, jamming time)
   bench enumeration [--quick]
@@ -56,6 +57,8 @@ commands:
   bench accuracy [--quick] [-o FILE] [--plots DIR] [--threads T]
                        what accuracy costs in time: LS stop pressure and growth rate, MC iterations, event
                        queue, Voronoi kernel, contact tolerance (Markdown; JSON report; PNG plots)
+  bench certify [--quick]
+                       the jamming certificate's cost, rigidity proof against the linear programs alone
   help                 this text
 )";
 
