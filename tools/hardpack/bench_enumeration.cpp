@@ -211,6 +211,14 @@ void throughput_table(const Scene& base, const TimedTrials& ls_one_thread, bool 
   print_row({"LS, 2 threads", std::to_string(ls_two_threads.trials.size()), format("%.1f", ls_two_threads.trials_per_wall_second()),
              format("%.1f", ls_two_threads.trials_per_cpu_second()),
              ">= 333 / s (1e4 trials in < 30 s; here " + format("%.0f", 1e4 / ls_two_threads.trials_per_wall_second()) + " s)"});
+  // The literal target: LS to p = 1e12 and stopped there, without an exact finish.
+  Scene unfinished = base;
+  unfinished.ls.stop.reduced_pressure = 1e12;
+  unfinished.ls.finish = JammingFinish::none;
+  const TimedTrials unfinished_run = run_timed(unfinished, quick ? 200 : 2000, 2);
+  print_row({"LS to p = 1e12, finish none, 2 threads", std::to_string(unfinished_run.trials.size()),
+             format("%.1f", unfinished_run.trials_per_wall_second()), format("%.1f", unfinished_run.trials_per_cpu_second()),
+             ">= 333 / s (here " + format("%.0f", 1e4 / unfinished_run.trials_per_wall_second()) + " s for 1e4)"});
   const TimedTrials mc_run = run_timed(mc_scene(base, 10000), quick ? 200 : 2000, 1);
   print_row({"MC N_I = 1e4, 1 thread", std::to_string(mc_run.trials.size()), format("%.1f", mc_run.trials_per_wall_second()),
              format("%.1f", mc_run.trials_per_cpu_second()), ">= 300 / s per core"});
