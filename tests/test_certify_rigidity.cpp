@@ -178,3 +178,28 @@ TEST_CASE("crystals: the self-stress is equal forces on every contact, and the p
     CHECK(largest_deviation < 1e-12);
   }
 }
+
+TEST_CASE("linear algebra alone: what it proves is jammed, what it cannot decide is undecided, never a guess") {
+  const Jammed jammed = small_jammed_packing();
+  hardpack::JammingCertificateOptions algebra_only;
+  algebra_only.contact_tolerance = jammed.contact_tolerance;
+  algebra_only.linear_programs = false;
+  const JammingCertificate proven = hardpack::certify_jamming(jammed.packing, algebra_only);
+  CHECK(proven.verdict == JammingVerdict::jammed);
+  CHECK(proven.collective_method == "rigidity");
+
+  // The same scene stopped at p = 1e4: the programs find it not jammed; the algebra alone must not
+  // claim either answer.
+  const nlohmann::json scene = {{"dimension", 3}, {"particles", {{"count", 64}}}, {"seed", 3},
+                                {"protocol", {{"stop", {{"reduced_pressure", 1e4}}}, {"finish", "none"}}}};
+  const hardpack::LsResult early = hardpack::run_ls(hardpack::parse_scene(scene));
+  hardpack::JammingCertificateOptions with_programs;
+  with_programs.contact_tolerance = early.contact_tolerance;
+  CHECK(hardpack::certify_jamming(early.packing, with_programs).verdict == JammingVerdict::not_jammed);
+  algebra_only.contact_tolerance = early.contact_tolerance;
+  const JammingCertificate open = hardpack::certify_jamming(early.packing, algebra_only);
+  MESSAGE("p = 1e4 by linear algebra alone: " << open.verdict_text << " (" << open.reason << ")");
+  CHECK(open.verdict == JammingVerdict::undecided);
+  CHECK(open.verdict_text == "undecided");
+  CHECK(open.collective_method == "none");
+}

@@ -88,7 +88,9 @@ ForceBalance compute_force_balance(const Packing& packing, const std::vector<std
     result.solved = true;
     result.method = "linear_algebra";
   }
-  if (!result.solved) {
+  if (!result.solved && !options.solve_program) {
+    result.method = "none";  // no forces: residuals NaN, no histogram
+  } else if (!result.solved) {
     auto model = make_clp_model(lp);
     // Every cost is >= 0 (0 on forces, 1 on residuals), so the slack basis with every column at zero
     // is dual feasible: the dual simplex starts there (measured ~4x fewer iterations than the primal).
@@ -101,9 +103,12 @@ ForceBalance compute_force_balance(const Packing& packing, const std::vector<std
 
   // The residual from the forces themselves, not from the slacks, so that it holds whatever CLP's
   // tolerances let through.
-  const auto [residual_sum, largest_residual] = net_force_residuals(result.contacts, result.forces, packing.size(), d);
-  result.residual_per_contact = result.solved ? residual_sum / contacts : nan;
-  result.largest_particle_residual = result.solved ? largest_residual : nan;
+  result.residual_per_contact = result.largest_particle_residual = nan;
+  if (result.solved) {
+    const auto [residual_sum, largest_residual] = net_force_residuals(result.contacts, result.forces, packing.size(), d);
+    result.residual_per_contact = residual_sum / contacts;
+    result.largest_particle_residual = largest_residual;
+  }
   result.zero_force_contacts = static_cast<std::size_t>(
       std::count_if(result.forces.begin(), result.forces.end(), [](double f) { return f < 1e-9; }));
   result.force_density = histogram_density(result.forces, options.histogram_bin_width);

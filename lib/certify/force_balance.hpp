@@ -24,6 +24,7 @@ namespace hardpack {
 
 struct ForceBalanceOptions {
   double histogram_bin_width = 0.1;  // of P(f / <f>)
+  bool solve_program = true;         // false: the candidate or nothing (solved = false)
 };
 
 struct ForceBalance {
@@ -38,7 +39,7 @@ struct ForceBalance {
   std::vector<double> force_density;     // P(f / <f>) on bins [k w, (k + 1) w), w the bin width
   double bin_width = 0;
   bool solved = false;                   // an optimal solution: CLP's, or the candidate's
-  std::string method;                    // "linear_algebra" (the candidate) or "linear_program"
+  std::string method;                    // "linear_algebra" (the candidate), "linear_program" or "none"
   double seconds = 0;                    // wall time of the solve
 };
 

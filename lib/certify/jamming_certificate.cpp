@@ -29,6 +29,13 @@ void decide(JammingCertificate& c) {
   std::ostringstream reason;
   if (backbone == 0) {
     reason << "no backbone: every particle is a rattler at contact tolerance " << c.options.contact_tolerance;
+  } else if (c.collective_method == "none") {
+    c.verdict = JammingVerdict::undecided;
+    reason << "the linear algebra could not prove it jammed (";
+    if (!c.rigidity.rigid) reason << "the contact network has a floppy mode";
+    else if (std::isnan(c.gap_motion)) reason << "no balancing stress loads every contact";
+    else reason << "the contact gaps are too wide: gap motion " << c.gap_motion;
+    reason << ") and the linear programs were not run: hardpack certify runs them";
   } else if (!all_solved) {
     reason << "the collective-jamming program was solved for " << c.collective.objectives_solved << " of "
            << c.collective.objectives << " objectives";
@@ -47,6 +54,7 @@ void decide(JammingCertificate& c) {
   c.reason = reason.str();
   c.verdict_text = c.verdict == JammingVerdict::jammed          ? "jammed"
                    : c.verdict == JammingVerdict::jammed_except ? "jammed except " + std::to_string(unjammed) + " particles"
+                   : c.verdict == JammingVerdict::undecided     ? "undecided"
                                                                 : "not jammed";
 }
 
@@ -66,14 +74,16 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   if (options.linear_algebra_first && any_backbone)
     c.rigidity = compute_contact_rigidity(packing, backbone_pairs(packing, backbone, options.contact_tolerance), backbone,
                                           pinned, options.rigidity);
-  c.force_balance = compute_force_balance(packing, backbone, options.contact_tolerance, options.force, c.rigidity.self_stress);
+  ForceBalanceOptions force_options = options.force;
+  force_options.solve_program = force_options.solve_program && options.linear_programs;
+  c.force_balance = compute_force_balance(packing, backbone, options.contact_tolerance, force_options, c.rigidity.self_stress);
   const ForceBalance& f = c.force_balance;
   c.forces_balanced = f.solved && f.residual_per_contact <= options.force_tolerance;
   // The proof needs a network loaded everywhere by a balancing stress, and rigid. When the stress
   // found leaves contacts unloaded (the program's vertex forces of a hyperstatic network), the
   // loaded ones alone must be rigid: the unloaded ones only add constraints.
   std::vector<BackbonePair> loaded;
-  for (std::size_t k = 0; k < f.contacts.size(); ++k)
+  for (std::size_t k = 0; k < f.forces.size(); ++k)  // no forces when the program was not run
     if (f.forces[k] > options.positive_force) loaded.push_back(f.contacts[k]);
   if (options.linear_algebra_first && c.forces_balanced && !loaded.empty() && loaded.size() < f.contacts.size())
     c.rigidity = compute_contact_rigidity(packing, loaded, backbone, pinned, options.rigidity);
@@ -87,9 +97,11 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
     c.collective_method = "rigidity";
     c.collective.unjammed.assign(packing.size(), 0);
     c.collective.largest_displacement.assign(packing.size(), std::numeric_limits<double>::quiet_NaN());
-  } else {
+  } else if (options.linear_programs || !any_backbone) {
     c.collective_method = "linear_program";
     c.collective = compute_collective_jamming(packing, backbone, c.network.coordination, options.collective);
+  } else {
+    c.collective_method = "none";
   }
   decide(c);
   c.total_seconds = seconds_since(start);
@@ -159,8 +171,9 @@ std::string forces_csv(const JammingCertificate& c) {
   out.precision(17);
   out << "i,j,relative_gap,force\n";
   const ForceBalance& f = c.force_balance;
-  for (std::size_t k = 0; k < f.contacts.size(); ++k)
-    out << f.contacts[k].i << ',' << f.contacts[k].j << ',' << f.contacts[k].relative_gap << ',' << f.forces[k] << '\n';
+  for (std::size_t k = 0; k < f.contacts.size(); ++k)  // NaN forces where the program was not run
+    out << f.contacts[k].i << ',' << f.contacts[k].j << ',' << f.contacts[k].relative_gap << ','
+        << (k < f.forces.size() ? f.forces[k] : std::numeric_limits<double>::quiet_NaN()) << '\n';
   return out.str();
 }
 

@@ -4,18 +4,25 @@
 //   jammed                     the backbone's contact forces balance (residual per contact below
 //                              force_tolerance) and no backbone particle can move by the
 //                              displacement bound;
+//   jammed except K particles  forces balance and K backbone particles, at most
+//                              max_unjammed_fraction of the backbone, can move: they belong to
+//                              floppy motions that the d + 1 rattler rule does not catch;
+//   not jammed                 an empty backbone, unbalanced forces, or more unjammed particles;
+//   undecided                  linear_programs off, and the linear algebra could not prove it jammed.
+//
 // Both questions are first put to linear algebra (contact_rigidity.hpp): one factorisation of the
 // backbone's contact network says whether it is rigid and gives a self-stress. When that stress is
 // non-negative and balances, it is the force balance; when it loads every contact (above
 // positive_force) and the network is rigid, it proves the backbone jammed with the contacts taken
 // as closed. When the program had to find the forces and left contacts unloaded (a hyperstatic
-// network's vertex solution), the loaded contacts alone are factorised again for the proof. That answers the linear program's question when the contact gaps h are far below its
+// network's vertex solution), the loaded contacts alone are factorised again for the proof.
+// The proof answers the linear program's question when the contact gaps h are far below its
 // displacement bound D: a gap lets the network move by about h / sqrt(lambda_min) (its softest
 // mode), and the proof stands only while that estimate, the "gap motion" (h_max / D) /
 // sqrt(lambda_min), stays below the unjammed fraction of D. Otherwise (a floppy mode, a stress not
 // positive everywhere, wide gaps, or linear_algebra_first off) the linear programs run, and the
 // collective one finds the particles that can move. Measured, 3D N = 1000 from the default finish:
-// lambda_min = 6.6e-7, gap motion 1e-4; 0.2 s against 4.4 s for the programs.
+// lambda_min = 6.6e-7, gap motion 1e-5; 0.14 s against 3.5 s for the programs.
 // Tolerances: see collective_jamming.hpp (displacement bound, threshold) and sparse_lp.hpp (CLP).
 #include <cstddef>
 #include <limits>
@@ -32,29 +39,32 @@
 namespace hardpack {
 
 // Up to this many particles `generate` and `analyze` certify by default: the linear programs take
-// ~5 s at N = 1000 and grow faster than N.
+// ~5 s at N = 1000 and grow faster than N. Up to the second number they certify by linear algebra
+// alone (seconds at N = 1e4), and a packing it cannot decide is "undecided".
 inline constexpr std::size_t certify_by_default_up_to = 2000;
+inline constexpr std::size_t certify_by_linear_algebra_up_to = 10000;
 
 struct JammingCertificateOptions {
   double contact_tolerance = 1e-9;      // relative gap of a contact (packing_metrics.hpp's rule from p)
   double force_tolerance = 1e-6;        // largest residual per contact, in mean forces, of a balanced backbone
   double max_unjammed_fraction = 0.01;  // of the backbone, for "jammed except K particles"
   bool linear_algebra_first = true;     // try the rigidity factorisation before the linear programs
+  bool linear_programs = true;          // false: the linear algebra alone (what it cannot decide is undecided)
   double positive_force = 1e-6;         // in mean forces: the proof needs every contact to carry more
   ForceBalanceOptions force;
   ContactRigidityOptions rigidity;
   CollectiveJammingOptions collective;
 };
 
-enum class JammingVerdict { jammed, jammed_except, not_jammed };
+enum class JammingVerdict { jammed, jammed_except, not_jammed, undecided };
 
 struct JammingCertificate {
   JammingVerdict verdict = JammingVerdict::not_jammed;
-  std::string verdict_text;  // "jammed", "jammed except K particles", "not jammed"
+  std::string verdict_text;  // "jammed", "jammed except K particles", "not jammed", "undecided"
   std::string reason;        // the numbers behind a verdict other than "jammed"
   bool forces_balanced = false;
   bool collectively_jammed = false;  // no unjammed backbone particle
-  std::string collective_method;     // "rigidity" or "linear_program": which test decided
+  std::string collective_method;     // "rigidity", "linear_program", or "none" (undecided)
   JammingCertificateOptions options;
   ContactNetwork network;
   ForceBalance force_balance;

@@ -67,13 +67,14 @@ ContactNetwork write_packing(const GenerateOptions& options, const Scene& scene,
   document["scene"] = scene_to_json(scene);
   report.metrics.update(run_metrics);
   const bool jammed_run = !was_interrupted && !(scene.protocol == Scene::ProtocolKind::ls && scene.ls.growth_rate == 0);
-  const bool certify = options.certify == GenerateOptions::Certify::always ||
-                       (options.certify == GenerateOptions::Certify::by_size && jammed_run &&
-                        packing.size() <= certify_by_default_up_to);
+  const bool asked = options.certify == GenerateOptions::Certify::always;
+  const bool certify = asked || (options.certify == GenerateOptions::Certify::by_size && jammed_run &&
+                                 packing.size() <= certify_by_linear_algebra_up_to);
   nlohmann::json certify_seconds;
   if (certify) {
     JammingCertificateOptions certificate_options;
     certificate_options.contact_tolerance = contact_tolerance;
+    certificate_options.linear_programs = asked || packing.size() <= certify_by_default_up_to;
     nlohmann::json certificate = certificate_to_json(certify_jamming(packing, certificate_options));
     // Metrics are a function of the packing (a resumed run must repeat them); timings go to provenance.
     certify_seconds = certificate["seconds"];

@@ -42,7 +42,8 @@ commands:
                        [--free-volume-seed S] [--triclinic-corners all|contacts] [--triclinic-tolerance RAD] [--quiet]
                        structure of a packing: contacts and rattlers, P(z), C(r), fabric, g(r) and Z(r), bond order
                        (contacts, k nearest, Voronoi), Voronoi cells (k-Gamma, orientational free volume), triclinic
-                       cells, Song–Wang–Makse, the jamming certificate (N <= 2000 unless asked for);
+                       cells, Song–Wang–Makse, the jamming certificate (N <= 1e4 unless asked for; above
+                       N = 2000 by linear algebra alone, else undecided);
                        JSON (stdout without -o), CSV, PNG plots
   certify PACKING.json [-o CERTIFICATE.json] [--forces FILE.csv] [--contact-tolerance X]
                        [--displacement-bound X] [--force-tolerance X] [--objectives K] [--linear-programs] [--quiet]
