@@ -56,6 +56,15 @@ struct Jammed {
   JammingCertificate certificate;
 };
 
+JammingCertificate certify_with(const Packing& packing, double contact_tolerance, bool linear_algebra_first,
+                                bool linear_programs) {
+  hardpack::JammingCertificateOptions options;
+  options.contact_tolerance = contact_tolerance;
+  options.linear_algebra_first = linear_algebra_first;
+  options.linear_programs = linear_programs;
+  return hardpack::certify_jamming(packing, options);
+}
+
 Jammed small_jammed_packing() {
   const nlohmann::json scene = {{"dimension", 3}, {"particles", {{"count", 64}}}, {"seed", 3}};
   const hardpack::LsResult result = hardpack::run_ls(hardpack::parse_scene(scene));
@@ -141,10 +150,7 @@ TEST_CASE("a jammed LS packing: eigenvalue and self-stress agree with dense deco
 
 TEST_CASE("the proof and the linear program agree where the proof applies; wide gaps leave it to the program") {
   const Jammed jammed = small_jammed_packing();
-  hardpack::JammingCertificateOptions by_program;
-  by_program.contact_tolerance = jammed.contact_tolerance;
-  by_program.linear_algebra_first = false;
-  const JammingCertificate program = hardpack::certify_jamming(jammed.packing, by_program);
+  const JammingCertificate program = certify_with(jammed.packing, jammed.contact_tolerance, false, true);
   CHECK(jammed.certificate.collective_method == "rigidity");
   CHECK(program.collective_method == "linear_program");
   CHECK(program.verdict == jammed.certificate.verdict);
@@ -181,10 +187,7 @@ TEST_CASE("crystals: the self-stress is equal forces on every contact, and the p
 
 TEST_CASE("linear algebra alone: what it proves is jammed, what it cannot decide is undecided, never a guess") {
   const Jammed jammed = small_jammed_packing();
-  hardpack::JammingCertificateOptions algebra_only;
-  algebra_only.contact_tolerance = jammed.contact_tolerance;
-  algebra_only.linear_programs = false;
-  const JammingCertificate proven = hardpack::certify_jamming(jammed.packing, algebra_only);
+  const JammingCertificate proven = certify_with(jammed.packing, jammed.contact_tolerance, true, false);
   CHECK(proven.verdict == JammingVerdict::jammed);
   CHECK(proven.collective_method == "rigidity");
 
@@ -193,11 +196,8 @@ TEST_CASE("linear algebra alone: what it proves is jammed, what it cannot decide
   const nlohmann::json scene = {{"dimension", 3}, {"particles", {{"count", 64}}}, {"seed", 3},
                                 {"protocol", {{"stop", {{"reduced_pressure", 1e4}}}, {"finish", "none"}}}};
   const hardpack::LsResult early = hardpack::run_ls(hardpack::parse_scene(scene));
-  hardpack::JammingCertificateOptions with_programs;
-  with_programs.contact_tolerance = early.contact_tolerance;
-  CHECK(hardpack::certify_jamming(early.packing, with_programs).verdict == JammingVerdict::not_jammed);
-  algebra_only.contact_tolerance = early.contact_tolerance;
-  const JammingCertificate open = hardpack::certify_jamming(early.packing, algebra_only);
+  CHECK(certify_with(early.packing, early.contact_tolerance, true, true).verdict == JammingVerdict::not_jammed);
+  const JammingCertificate open = certify_with(early.packing, early.contact_tolerance, true, false);
   MESSAGE("p = 1e4 by linear algebra alone: " << open.verdict_text << " (" << open.reason << ")");
   CHECK(open.verdict == JammingVerdict::undecided);
   CHECK(open.verdict_text == "undecided");
