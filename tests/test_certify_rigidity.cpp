@@ -99,6 +99,7 @@ TEST_CASE("a jammed LS packing: eigenvalue and self-stress agree with dense deco
   REQUIRE(c.network.backbone_contacts == c.network.isostatic_contacts);
   CHECK(c.force_balance.method == "linear_algebra");
   CHECK(c.collective_method == "rigidity");
+  CHECK(c.stress_margin < 1e-3);  // the forces' residual is far too small to hide a motion
   const int d = jammed.packing.dimension;
   const std::vector<BackbonePair>& contacts = c.force_balance.contacts;
   const Eigen::MatrixXd r = dense_rigidity_matrix(contacts, jammed.packing.size(), d);
@@ -108,6 +109,7 @@ TEST_CASE("a jammed LS packing: eigenvalue and self-stress agree with dense deco
   std::vector<std::uint8_t> backbone(jammed.packing.size());
   for (std::size_t i = 0; i < backbone.size(); ++i) backbone[i] = !c.network.rattler[i];
   const std::uint32_t pin = hardpack::most_coordinated(backbone, c.network.coordination);
+  CHECK(c.collective.pinned == pin);  // reported, though the program did not run
   for (std::size_t i = 0; i < backbone.size(); ++i)
     if (backbone[i] && i != pin)
       for (int a = 0; a < d; ++a) kept.push_back(static_cast<Eigen::Index>(i) * d + a);

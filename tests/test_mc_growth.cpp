@@ -24,6 +24,14 @@ namespace {
 // A touching pair's relative gap is zero up to the round-off of computing it (about 10 ulp).
 constexpr double kTouching = 2e-15;
 
+// ... plus that of this test's own separations, x_j + shift - x_i, formed in another order than the
+// engine's (x_j - x_i) + shift: a few ulp of the box length, relative to the smallest contact.
+double touching_tolerance(const Packing& packing) {
+  const double box = *std::max_element(packing.box.begin(), packing.box.end());
+  const double smallest_contact = 2 * *std::min_element(packing.radii.begin(), packing.radii.end());
+  return kTouching + 4 * std::numeric_limits<double>::epsilon() * box / smallest_contact;
+}
+
 // Smallest relative gap over every pair and every periodic image, self images included: in the
 // small boxes used here a pair can meet through an image that is not the nearest.
 double smallest_gap_all_images(const Packing& packing) {
@@ -62,11 +70,11 @@ void check_every_iteration(int dimension, const std::vector<double>& radii, std:
   McGrowth growth(dimension, box, radii, uniform_points(box, radii.size(), seed));
   RandomEngine engine = make_engine(seed, RandomStream::monte_carlo);
   double previous = growth.packing().packing_fraction();
-  CHECK(std::abs(smallest_gap_all_images(growth.packing())) < kTouching);
+  CHECK(std::abs(smallest_gap_all_images(growth.packing())) < touching_tolerance(growth.packing()));
   for (std::uint64_t k = 0; k < iterations; ++k) {
     growth.iterate(engine);
     const Packing packing = growth.packing();
-    REQUIRE(std::abs(smallest_gap_all_images(packing)) < kTouching);
+    REQUIRE(std::abs(smallest_gap_all_images(packing)) < touching_tolerance(packing));
     REQUIRE(packing.packing_fraction() >= previous);
     previous = packing.packing_fraction();
     for (std::size_t i = 0; i < packing.size(); ++i)

@@ -41,6 +41,8 @@ ContactRigidity compute_contact_rigidity(const Packing& packing, const std::vect
   entries.reserve(contacts.size() * 2 * d);
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const BackbonePair& pair = contacts[c];
+    if (!member[pair.i] || !member[pair.j])
+      throw std::invalid_argument("contact rigidity: a contact's particles must be members");
     for (int a = 0; a < d; ++a) {
       if (first_column[pair.i] >= 0) entries.emplace_back(static_cast<int>(c), first_column[pair.i] + a, -pair.normal[a]);
       if (first_column[pair.j] >= 0) entries.emplace_back(static_cast<int>(c), first_column[pair.j] + a, pair.normal[a]);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "certify/sparse_lp.hpp"
 
@@ -31,11 +32,18 @@ void decide(JammingCertificate& c) {
     reason << "no backbone: every particle is a rattler at contact tolerance " << c.options.contact_tolerance;
   } else if (c.collective_method == "none") {
     c.verdict = JammingVerdict::undecided;
-    reason << "the linear algebra could not prove it jammed (";
-    if (!c.rigidity.rigid) reason << "the contact network has a floppy mode";
-    else if (std::isnan(c.gap_motion)) reason << "no balancing stress loads every contact";
-    else reason << "the contact gaps are too wide: gap motion " << c.gap_motion;
-    reason << ") and the linear programs were not run: hardpack certify runs them";
+    if (!c.options.linear_algebra_first) {
+      reason << "neither the linear algebra nor the linear programs were run";
+    } else {
+      reason << "the linear algebra could not prove it jammed (";
+      if (!c.rigidity.rigid)
+        reason << (c.rigidity_of_loaded_contacts ? "the contacts its forces load leave a floppy mode"
+                                                 : "the contact network has a floppy mode");
+      else if (std::isnan(c.gap_motion)) reason << "no balancing stress loads every contact";
+      else if (!(c.stress_margin < 1)) reason << "the forces' residual is too large: stress margin " << c.stress_margin;
+      else reason << "the contact gaps are too wide: gap motion " << c.gap_motion;
+      reason << ") and the linear programs were not run: hardpack certify runs them";
+    }
   } else if (!all_solved) {
     reason << "the collective-jamming program was solved for " << c.collective.objectives_solved << " of "
            << c.collective.objectives << " objectives";
@@ -61,6 +69,13 @@ void decide(JammingCertificate& c) {
 }  // namespace
 
 JammingCertificate certify_jamming(const Packing& packing, const JammingCertificateOptions& options) {
+  // The proof reads these too, so they are checked here, not only by the program that uses them.
+  if (!(options.collective.displacement_bound > 0) ||
+      !(options.collective.unjammed_fraction > 0 && options.collective.unjammed_fraction < 1) ||
+      !(options.positive_force >= 0) || !(options.force_tolerance > 0))
+    throw std::invalid_argument(
+        "jamming certificate: displacement_bound and force_tolerance must be > 0, unjammed_fraction in (0, 1), "
+        "positive_force >= 0");
   const auto start = std::chrono::steady_clock::now();
   JammingCertificate c;
   c.options = options;
@@ -81,22 +96,38 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   c.forces_balanced = f.solved && f.residual_per_contact <= options.force_tolerance;
   // The proof needs a network loaded everywhere by a balancing stress, and rigid. When the stress
   // found leaves contacts unloaded (the program's vertex forces of a hyperstatic network), the
-  // loaded ones alone must be rigid: the unloaded ones only add constraints.
+  // loaded ones alone must be rigid: the unloaded ones only add constraints. (A subset of a floppy
+  // network is floppy: no second factorisation then.)
   std::vector<BackbonePair> loaded;
+  double least_load = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < f.forces.size(); ++k)  // no forces when the program was not run
-    if (f.forces[k] > options.positive_force) loaded.push_back(f.contacts[k]);
-  if (options.linear_algebra_first && c.forces_balanced && !loaded.empty() && loaded.size() < f.contacts.size())
+    if (f.forces[k] > options.positive_force) {
+      loaded.push_back(f.contacts[k]);
+      least_load = std::min(least_load, f.forces[k]);
+    }
+  const bool full_network_rigid = c.rigidity.rigid;
+  if (full_network_rigid && c.forces_balanced && !loaded.empty() && loaded.size() < f.contacts.size()) {
     c.rigidity = compute_contact_rigidity(packing, loaded, backbone, pinned, options.rigidity);
+    c.rigidity_of_loaded_contacts = true;
+  }
   if (c.forces_balanced && c.rigidity.rigid && c.rigidity.contacts == loaded.size()) {
+    // The stress margin makes the proof rigorous despite the forces' residual r = R^T f: a motion
+    // with R dx >= 0 has f . R dx = r . dx, so every (R dx)_c <= |r| |dx| / f_min, while
+    // |R dx| >= sqrt(lambda_min) |dx|; both hold for dx != 0 only if sqrt(m) |r| / f_min >=
+    // sqrt(lambda_min). |r|_2 <= m x residual per contact (its 1-norm per contact).
+    const double m = static_cast<double>(loaded.size());
+    const double root_lambda = std::sqrt(c.rigidity.smallest_eigenvalue);
+    c.stress_margin = std::sqrt(m) * m * f.residual_per_contact / (least_load * root_lambda);
     double widest_gap = 0;
     for (const BackbonePair& pair : loaded) widest_gap = std::max(widest_gap, pair.surface_gap);
-    c.gap_motion = widest_gap / (options.collective.displacement_bound * packing.mean_diameter()) /
-                   std::sqrt(c.rigidity.smallest_eigenvalue);
+    c.gap_motion = widest_gap / (options.collective.displacement_bound * packing.mean_diameter()) / root_lambda;
   }
-  if (c.forces_balanced && c.gap_motion < options.collective.unjammed_fraction) {
+  if (c.forces_balanced && c.stress_margin < 1 && c.gap_motion < options.collective.unjammed_fraction) {
     c.collective_method = "rigidity";
     c.collective.unjammed.assign(packing.size(), 0);
     c.collective.largest_displacement.assign(packing.size(), std::numeric_limits<double>::quiet_NaN());
+    c.collective.pinned = pinned;
+    c.collective.displacement_bound = options.collective.displacement_bound * packing.mean_diameter();
   } else if (options.linear_programs || !any_backbone) {
     c.collective_method = "linear_program";
     c.collective = compute_collective_jamming(packing, backbone, c.network.coordination, options.collective);
@@ -138,6 +169,8 @@ nlohmann::json certificate_to_json(const JammingCertificate& c) {
         {"contacts", c.rigidity.contacts},
         {"degrees_of_freedom", c.rigidity.degrees_of_freedom},
         {"smallest_eigenvalue", c.rigidity.smallest_eigenvalue},
+        {"of_loaded_contacts", c.rigidity_of_loaded_contacts},
+        {"stress_margin", finite_or_null(c.stress_margin)},
         {"gap_motion", finite_or_null(c.gap_motion)}}},
       {"collective_jamming",
        {{"collectively_jammed", c.collectively_jammed},

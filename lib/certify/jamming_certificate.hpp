@@ -16,10 +16,13 @@
 // positive_force) and the network is rigid, it proves the backbone jammed with the contacts taken
 // as closed. When the program had to find the forces and left contacts unloaded (a hyperstatic
 // network's vertex solution), the loaded contacts alone are factorised again for the proof.
-// The proof answers the linear program's question when the contact gaps h are far below its
-// displacement bound D: a gap lets the network move by about h / sqrt(lambda_min) (its softest
-// mode), and the proof stands only while that estimate, the "gap motion" (h_max / D) /
-// sqrt(lambda_min), stays below the unjammed fraction of D. Otherwise (a floppy mode, a stress not
+// The proof is rigorous for the contacts taken as closed, given a stress margin below 1 (the forces'
+// residual too small to hide a motion; see stress_margin). It answers the linear program's question,
+// which uses the actual gaps h, when they are far below its displacement bound D: a gap lets the
+// network move by about h / sqrt(lambda_min) (its softest mode), and the proof is used only while
+// that estimate, the "gap motion" (h_max / D) / sqrt(lambda_min), stays below the unjammed fraction
+// of D. The estimate is first-order, not a bound: a rigorous bound through the stress is ~1e7
+// looser at N = 1000 and would reject every packing. The tests check the programs agree. Otherwise (a floppy mode, a stress not
 // positive everywhere, wide gaps, or linear_algebra_first off) the linear programs run, and the
 // collective one finds the particles that can move. Measured, 3D N = 1000 from the default finish:
 // lambda_min = 6.6e-7, gap motion 1e-5; 0.14 s against 3.5 s for the programs.
@@ -69,6 +72,10 @@ struct JammingCertificate {
   ContactNetwork network;
   ForceBalance force_balance;
   ContactRigidity rigidity;          // of the contacts the proof rests on (not run: contacts = 0)
+  bool rigidity_of_loaded_contacts = false;  // factorised again on the contacts the program's forces load
+  // sqrt(m) |R^T f| / (f_min sqrt(lambda_min)) over the m contacts of the proof: below 1, the
+  // forces' residual cannot hide a motion (the proof is rigorous for the closed contacts).
+  double stress_margin = std::numeric_limits<double>::quiet_NaN();
   double gap_motion = std::numeric_limits<double>::quiet_NaN();  // (h_max / D) / sqrt(lambda_min), when rigid
   CollectiveJamming collective;      // the linear program (not run when rigidity decided: objectives = 0)
   double network_seconds = 0, total_seconds = 0;

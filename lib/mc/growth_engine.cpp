@@ -115,13 +115,17 @@ double GrowthEngine<Dim>::grow() {
 
 template <int Dim>
 Vec<Dim> GrowthEngine<Dim>::random_displacement(RandomEngine& engine, double half_side) const {
-  // One 64-bit draw per axis, its top 53 bits mapped to the midpoints (k + 1/2) 2^-52 - 1 of
-  // (-1, 1): exactly symmetric about 0, the same numbers on every platform, and a third cheaper
-  // than uniform_real_distribution (whose unsigned conversion and division dominate a small-N sweep).
+  // One 64-bit draw per axis, its top 53 bits k mapped to the odd multiples (2k + 1 - 2^53) 2^-53 of
+  // 2^-53 in (-1, 1): formed as an integer below 2^53 in magnitude, so exact, and exactly symmetric
+  // about 0; the same numbers on every platform, and cheaper than uniform_real_distribution (whose
+  // unsigned conversion and division showed in a small-N sweep's profile).
   static_assert(RandomEngine::word_size == 64);  // draws uniform over all 64 bits
+  constexpr std::int64_t half_range = std::int64_t{1} << 53;
   Vec<Dim> step;
-  for (int a = 0; a < Dim; ++a)
-    step[a] = half_side * ((static_cast<double>(static_cast<std::int64_t>(engine() >> 11)) + 0.5) * 0x1p-52 - 1);
+  for (int a = 0; a < Dim; ++a) {
+    const auto k = static_cast<std::int64_t>(engine() >> 11);
+    step[a] = half_side * (static_cast<double>(2 * k + 1 - half_range) * 0x1p-53);
+  }
   return step;
 }
 

@@ -101,8 +101,9 @@ int bench_certify(const Arguments& args) {
     const nlohmann::json document = load_json(file);
     const Packing packing = packing_from_json(document);
     const nlohmann::json metrics = document.value("metrics", nlohmann::json::object());
-    const double tolerance = metrics.contains("contact_tolerance") ? metrics["contact_tolerance"].get<double>()
-                                                                   : JammingCertificateOptions{}.contact_tolerance;
+    const double tolerance = metrics.contains("contact_tolerance") && metrics["contact_tolerance"].is_number()
+                                 ? metrics["contact_tolerance"].get<double>()
+                                 : JammingCertificateOptions{}.contact_tolerance;
     print_certified(file, packing, tolerance);
   }
   std::printf("\nForce balance by linear_algebra: the self-stress of the rigidity factorisation, taken when it is "

@@ -58,7 +58,7 @@ commands:
   bench accuracy [--quick] [-o FILE] [--plots DIR] [--threads T]
                        what accuracy costs in time: LS stop pressure and growth rate, MC iterations, event
                        queue, Voronoi kernel, contact tolerance (Markdown; JSON report; PNG plots)
-  bench certify [--quick]
+  bench certify [--quick] [--packing FILE ...]
                        the jamming certificate's cost, rigidity proof against the linear programs alone
   help                 this text
 )";
