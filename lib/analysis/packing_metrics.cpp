@@ -9,6 +9,15 @@ double contact_tolerance_for_pressure(double reduced_pressure) {
   return std::clamp(1e3 / reduced_pressure, 1e-12, 1e-3);
 }
 
+std::optional<double> recorded_contact_tolerance(const nlohmann::json& document) {
+  const nlohmann::json metrics = document.value("metrics", nlohmann::json::object());
+  if (metrics.contains("contact_tolerance") && metrics["contact_tolerance"].is_number())
+    return metrics["contact_tolerance"].get<double>();
+  if (metrics.contains("reduced_pressure") && metrics["reduced_pressure"].is_number())
+    return contact_tolerance_for_pressure(metrics["reduced_pressure"].get<double>());
+  return std::nullopt;
+}
+
 PackingReport report_packing(const Packing& packing, double gap_tolerance) {
   PackingReport report;
   report.network = compute_contact_network(packing, ContactNetworkOptions{gap_tolerance});

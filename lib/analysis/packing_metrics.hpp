@@ -1,5 +1,7 @@
 #pragma once
 // The "metrics" and "contacts" members of a packing file: what a generator reports about its packing.
+#include <optional>
+
 #include <nlohmann/json.hpp>
 
 #include "analysis/contact_network.hpp"
@@ -12,6 +14,10 @@ namespace hardpack {
 // takes them all while pairs outside the network, whose gaps stay finite as p diverges, are left out.
 // Bounded to [1e-12, 1e-3].
 double contact_tolerance_for_pressure(double reduced_pressure);
+
+// The contact tolerance a packing document records: its metrics.contact_tolerance, else the rule
+// above from its metrics.reduced_pressure; empty when it has neither.
+std::optional<double> recorded_contact_tolerance(const nlohmann::json& document);
 
 struct PackingReport {
   nlohmann::json metrics;   // packing_fraction, contacts, rattlers, coordination, isostatic, ...

@@ -9,17 +9,18 @@
 // translations (rigid to first order), the only such motion is a translation: the packing is
 // collectively jammed, with the contacts taken as closed (the rigidity argument behind the linear
 // program of Donev, Torquato, Stillinger & Connelly, J. Comput. Phys. 197, 139 (2004): a strictly
-// positive stress turns its inequalities into equalities). This settles the jammed case in seconds where the randomised linear
-// program takes minutes (N = 1e4); the program remains the test that finds floppy particles.
+// positive stress turns its inequalities into equalities). This settles the jammed case in seconds
+// where the randomised linear program takes minutes (N = 1e4); the program remains the test that
+// finds floppy particles.
 //
 // The kernel test: with one particle pinned (the translations removed), K = R^T R is positive definite
 // exactly when R has no other kernel. K is factorised (CHOLMOD's supernodal Cholesky) and its smallest
 // eigenvalue estimated by inverse iteration from a random start. The estimate is a Rayleigh quotient,
 // so it is >= lambda_min and converges from above; a floppy mode (lambda = 0 but for round-off,
 // ~1e-16 ||K||) is amplified by ~1e8 or more per iteration over the rest of the spectrum and shows
-// after the first. K has unit normals, so ||K|| <= 2 z_max. Measured lambda_min: 2.7e-2 for FCC (N = 108),
-// 4.6e-4 for an isostatic LS packing at N = 64 and 6.6e-7 at N = 1000 (a marginal network's soft
-// modes fall fast with N). Rigid means the estimate exceeds eigenvalue_tolerance (1e-10): 4 orders
+// after the first. K has unit normals, so ||K|| <= 2 z_max. Measured lambda_min: 2.7e-2 for FCC
+// (N = 108), 4.6e-4 for an isostatic LS packing at N = 64 and 6.6e-7 at N = 1000 (a marginal
+// network's soft modes fall fast with N). Rigid means the estimate exceeds eigenvalue_tolerance (1e-10): 4 orders
 // above round-off, 4 below the N = 1000 packing.
 //
 // The same factorisation gives a self-stress: the projection of equal forces onto the stresses

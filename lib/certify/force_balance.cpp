@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <utility>
 
 #include <ClpSimplex.hpp>
@@ -37,23 +38,10 @@ std::pair<double, double> net_force_residuals(const std::vector<BackbonePair>& c
   return {net.cwiseAbs().sum(), net.colwise().norm().maxCoeff()};
 }
 
-}  // namespace
-
-ForceBalance compute_force_balance(const Packing& packing, const std::vector<std::uint8_t>& member,
-                                   double contact_tolerance, const ForceBalanceOptions& options,
-                                   const std::vector<double>& candidate) {
-  const auto start = std::chrono::steady_clock::now();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
+// The program on the given contacts: CLP's forces, one per contact, and whether they are optimal.
+std::pair<bool, std::vector<double>> solve_force_program(const Packing& packing, const std::vector<std::uint8_t>& member,
+                                                         const std::vector<BackbonePair>& contacts) {
   const int d = packing.dimension;
-  ForceBalance result;
-  result.bin_width = options.histogram_bin_width;
-  result.contacts = backbone_pairs(packing, member, contact_tolerance);
-  const std::size_t contact_count = result.contacts.size();
-  if (contact_count == 0) {
-    result.residual_per_contact = result.largest_particle_residual = nan;
-    return result;
-  }
-
   // Balance rows: one per backbone particle and axis, numbered in particle order.
   std::vector<int> first_row(packing.size(), -1);
   SparseLp lp;
@@ -63,9 +51,9 @@ ForceBalance compute_force_balance(const Packing& packing, const std::vector<std
     for (int a = 0; a < d; ++a) lp.add_row(0, 0);
   }
   const int balance_rows = static_cast<int>(lp.row_lower.size());
-  const double contacts = static_cast<double>(contact_count);
-  const int normalisation = lp.add_row(contacts, contacts);
-  for (const BackbonePair& c : result.contacts) {
+  const double count = static_cast<double>(contacts.size());
+  const int normalisation = lp.add_row(count, count);
+  for (const BackbonePair& c : contacts) {
     const int column = lp.add_column(0, lp_infinity, 0);
     // A repulsive force f pushes j along +n and i along -n.
     for (int a = 0; a < d; ++a) {
@@ -79,36 +67,53 @@ ForceBalance compute_force_balance(const Packing& packing, const std::vector<std
     lp.add_entry(row, lp.add_column(0, lp_infinity, 1), 1);
     lp.add_entry(row, lp.add_column(0, lp_infinity, 1), -1);
   }
+  auto model = make_clp_model(lp);
+  // Every cost is >= 0 (0 on forces, 1 on residuals), so the slack basis with every column at zero
+  // is dual feasible: the dual simplex starts there (measured ~4x fewer iterations than the primal).
+  model->dual();
+  const double* solution = model->primalColumnSolution();
+  return {model->isProvenOptimal(), std::vector<double>(solution, solution + contacts.size())};
+}
 
-  // A candidate that is non-negative and balances to the solver's tolerance is an optimum of the
-  // program (residual zero): the program is not needed. Otherwise it decides.
-  if (candidate.size() == contact_count && std::all_of(candidate.begin(), candidate.end(), [](double f) { return f >= 0; }) &&
-      net_force_residuals(result.contacts, candidate, packing.size(), d).first / contacts <= lp_tolerance) {
-    result.forces = candidate;
-    result.solved = true;
-    result.method = "linear_algebra";
+}  // namespace
+
+ForceBalance compute_force_balance(const Packing& packing, const std::vector<std::uint8_t>& member,
+                                   std::vector<BackbonePair> contacts, const ForceBalanceOptions& options,
+                                   const std::vector<double>& candidate) {
+  const auto start = std::chrono::steady_clock::now();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const int d = packing.dimension;
+  ForceBalance result;
+  result.bin_width = options.histogram_bin_width;
+  result.contacts = std::move(contacts);
+  const std::size_t contact_count = result.contacts.size();
+  if (contact_count == 0) {
+    result.residual_per_contact = result.largest_particle_residual = nan;
+    return result;
+  }
+  const double count = static_cast<double>(contact_count);
+
+  // The residuals from the forces themselves, not from the program's slacks, so that they hold
+  // whatever CLP's tolerances let through. A candidate that is non-negative and balances to the
+  // solver's tolerance is an optimum of the program (residual zero): the program is not needed.
+  std::pair<double, double> residuals{nan, nan};
+  if (candidate.size() == contact_count && std::all_of(candidate.begin(), candidate.end(), [](double f) { return f >= 0; })) {
+    residuals = net_force_residuals(result.contacts, candidate, packing.size(), d);
+    if (residuals.first / count <= lp_tolerance) {
+      result.forces = candidate;
+      result.solved = true;
+      result.method = "linear_algebra";
+    }
   }
   if (!result.solved && !options.solve_program) {
     result.method = "none";  // no forces: residuals NaN, no histogram
   } else if (!result.solved) {
-    auto model = make_clp_model(lp);
-    // Every cost is >= 0 (0 on forces, 1 on residuals), so the slack basis with every column at zero
-    // is dual feasible: the dual simplex starts there (measured ~4x fewer iterations than the primal).
-    model->dual();
-    result.solved = model->isProvenOptimal();
-    const double* solution = model->primalColumnSolution();
-    result.forces.assign(solution, solution + contact_count);
+    std::tie(result.solved, result.forces) = solve_force_program(packing, member, result.contacts);
     result.method = "linear_program";
+    if (result.solved) residuals = net_force_residuals(result.contacts, result.forces, packing.size(), d);
   }
-
-  // The residual from the forces themselves, not from the slacks, so that it holds whatever CLP's
-  // tolerances let through.
-  result.residual_per_contact = result.largest_particle_residual = nan;
-  if (result.solved) {
-    const auto [residual_sum, largest_residual] = net_force_residuals(result.contacts, result.forces, packing.size(), d);
-    result.residual_per_contact = residual_sum / contacts;
-    result.largest_particle_residual = largest_residual;
-  }
+  result.residual_per_contact = result.solved ? residuals.first / count : nan;
+  result.largest_particle_residual = result.solved ? residuals.second : nan;
   result.zero_force_contacts = static_cast<std::size_t>(
       std::count_if(result.forces.begin(), result.forces.end(), [](double f) { return f < 1e-9; }));
   result.force_density = histogram_density(result.forces, options.histogram_bin_width);

@@ -43,11 +43,11 @@ struct ForceBalance {
   double seconds = 0;                    // wall time of the solve
 };
 
-// member[i] != 0 marks the backbone; contacts are the backbone pairs with relative gap below
-// contact_tolerance (the rule the contact network used to find the backbone), in backbone_pairs'
-// order, which a candidate (one force per contact, mean 1) follows too.
+// member[i] != 0 marks the backbone; contacts are its pairs in contact: backbone_pairs at the
+// contact tolerance the contact network used to find the backbone. A candidate has one force per
+// contact, in the same order, with mean 1.
 ForceBalance compute_force_balance(const Packing& packing, const std::vector<std::uint8_t>& member,
-                                   double contact_tolerance, const ForceBalanceOptions& options = {},
+                                   std::vector<BackbonePair> contacts, const ForceBalanceOptions& options = {},
                                    const std::vector<double>& candidate = {});
 
 }  // namespace hardpack

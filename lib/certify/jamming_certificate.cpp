@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "certify/sparse_lp.hpp"
 
@@ -86,12 +87,12 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   const bool any_backbone = c.network.backbone_particles > 0;
   const std::uint32_t pinned = most_coordinated(backbone, c.network.coordination);
   // Linear algebra first: the rigidity of the backbone's contact network and its self-stress.
+  std::vector<BackbonePair> contacts = backbone_pairs(packing, backbone, options.contact_tolerance);
   if (options.linear_algebra_first && any_backbone)
-    c.rigidity = compute_contact_rigidity(packing, backbone_pairs(packing, backbone, options.contact_tolerance), backbone,
-                                          pinned, options.rigidity);
+    c.rigidity = compute_contact_rigidity(packing, contacts, backbone, pinned, options.rigidity);
   ForceBalanceOptions force_options = options.force;
   force_options.solve_program = force_options.solve_program && options.linear_programs;
-  c.force_balance = compute_force_balance(packing, backbone, options.contact_tolerance, force_options, c.rigidity.self_stress);
+  c.force_balance = compute_force_balance(packing, backbone, std::move(contacts), force_options, c.rigidity.self_stress);
   const ForceBalance& f = c.force_balance;
   c.forces_balanced = f.solved && f.residual_per_contact <= options.force_tolerance;
   // The proof needs a network loaded everywhere by a balancing stress, and rigid. When the stress
@@ -105,8 +106,7 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
       loaded.push_back(f.contacts[k]);
       least_load = std::min(least_load, f.forces[k]);
     }
-  const bool full_network_rigid = c.rigidity.rigid;
-  if (full_network_rigid && c.forces_balanced && !loaded.empty() && loaded.size() < f.contacts.size()) {
+  if (c.rigidity.rigid && c.forces_balanced && !loaded.empty() && loaded.size() < f.contacts.size()) {
     c.rigidity = compute_contact_rigidity(packing, loaded, backbone, pinned, options.rigidity);
     c.rigidity_of_loaded_contacts = true;
   }

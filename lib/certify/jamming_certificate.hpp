@@ -22,10 +22,11 @@
 // network move by about h / sqrt(lambda_min) (its softest mode), and the proof is used only while
 // that estimate, the "gap motion" (h_max / D) / sqrt(lambda_min), stays below the unjammed fraction
 // of D. The estimate is first-order, not a bound: a rigorous bound through the stress is ~1e7
-// looser at N = 1000 and would reject every packing. The tests check the programs agree. Otherwise (a floppy mode, a stress not
-// positive everywhere, wide gaps, or linear_algebra_first off) the linear programs run, and the
-// collective one finds the particles that can move. Measured, 3D N = 1000 from the default finish:
-// lambda_min = 6.6e-7, gap motion 1e-5; 0.14 s against 3.5 s for the programs.
+// looser at N = 1000 and would reject every packing; the tests check that the programs agree.
+// Otherwise (a floppy mode, a stress not positive everywhere, wide gaps, or linear_algebra_first
+// off) the linear programs run, and the collective one finds the particles that can move.
+// Measured, 3D N = 1000 from the default finish: lambda_min = 6.6e-7, gap motion 1e-5, stress margin
+// 9e-4; 0.14 s against 3.5 s for the programs.
 // Tolerances: see collective_jamming.hpp (displacement bound, threshold) and sparse_lp.hpp (CLP).
 #include <cstddef>
 #include <limits>

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/packing_metrics.hpp"
 #include "certify/jamming_certificate.hpp"
 #include "commands.hpp"
 #include "io/packing_json.hpp"
@@ -100,11 +101,8 @@ int bench_certify(const Arguments& args) {
   for (const std::string& file : files) {
     const nlohmann::json document = load_json(file);
     const Packing packing = packing_from_json(document);
-    const nlohmann::json metrics = document.value("metrics", nlohmann::json::object());
-    const double tolerance = metrics.contains("contact_tolerance") && metrics["contact_tolerance"].is_number()
-                                 ? metrics["contact_tolerance"].get<double>()
-                                 : JammingCertificateOptions{}.contact_tolerance;
-    print_certified(file, packing, tolerance);
+    // As hardpack certify takes it, but a file without one gets the certificate's default.
+    print_certified(file, packing, recorded_contact_tolerance(document).value_or(JammingCertificateOptions{}.contact_tolerance));
   }
   std::printf("\nForce balance by linear_algebra: the self-stress of the rigidity factorisation, taken when it is "
               "non-negative and balances; otherwise the program. Collective test by rigidity: the contacts the forces "

@@ -63,11 +63,7 @@ CertifyOptions parse(const Arguments& args) {
 // from its reduced pressure.
 double contact_tolerance(const CertifyOptions& options, const nlohmann::json& document) {
   if (options.contact_tolerance) return *options.contact_tolerance;
-  const nlohmann::json metrics = document.value("metrics", nlohmann::json::object());
-  if (metrics.contains("contact_tolerance") && metrics["contact_tolerance"].is_number())
-    return metrics["contact_tolerance"].get<double>();
-  if (metrics.contains("reduced_pressure") && metrics["reduced_pressure"].is_number())
-    return contact_tolerance_for_pressure(metrics["reduced_pressure"].get<double>());
+  if (const std::optional<double> recorded = recorded_contact_tolerance(document)) return *recorded;
   throw ValidationError(options.packing_path +
                         ": no metrics.contact_tolerance or metrics.reduced_pressure: give --contact-tolerance");
 }
