@@ -32,7 +32,7 @@ if(TARGET test_voronoi_voropp)
 endif()
 
 # The certificate tests certify packings made by the LS protocol, and the exact-jamming tests start from them.
-foreach(name test_certify_ls_packings test_certify_rigidity test_jamming_sequential_lp)
+foreach(name test_certify_ls_packings test_certify_rigidity test_certify_floppy_motion test_jamming_sequential_lp)
   if(TARGET ${name})
     target_link_libraries(${name} PRIVATE hardpack_ls)
   endif()

@@ -16,8 +16,8 @@ using hardpack::JammingVerdict;
 
 namespace {
 
-JammingCertificate certify(const hardpack::Packing& packing) {
-  const JammingCertificate c = certify_jamming(packing);
+JammingCertificate certify(const hardpack::Packing& packing, const hardpack::JammingCertificateOptions& options = {}) {
+  const JammingCertificate c = certify_jamming(packing, options);
   MESSAGE(packing.dimension << "D N = " << packing.size() << ": " << c.verdict_text << " (" << c.reason
                             << "), force residual per contact " << c.force_balance.residual_per_contact
                             << ", unjammed " << c.collective.unjammed_particles << ", constrained pairs "
@@ -49,15 +49,21 @@ TEST_CASE("FCC crystal at contact: jammed") {
 
 TEST_CASE("simple-cubic and square crystals at contact: forces balance but the rows slide, not jammed") {
   for (const hardpack::Packing& packing : {hardpack::testing::simple_cubic(4), hardpack::testing::square(6)}) {
-    const JammingCertificate c = certify(packing);
     CAPTURE(packing.dimension);
-    CHECK(c.network.rattlers == 0);  // 2d contacts each: not rattlers by counting
-    CHECK(c.forces_balanced);
-    CHECK_FALSE(c.collectively_jammed);
-    // Only the pinned particle is held: every other one lies on a row that misses it along some axis.
-    CHECK(c.collective.unjammed_particles == packing.size() - 1);
-    CHECK(c.verdict == JammingVerdict::not_jammed);
-    CHECK(c.verdict_text == "not jammed");
+    // By default the floppy motions decide (the rows' slides), and the force program is not solved;
+    // the programs alone find the same unjammed particles, and forces that balance.
+    hardpack::JammingCertificateOptions programs_only;
+    programs_only.linear_algebra_first = false;
+    for (const JammingCertificate& c : {certify(packing), certify(packing, programs_only)}) {
+      CAPTURE(c.collective_method);
+      CHECK(c.network.rattlers == 0);  // 2d contacts each: not rattlers by counting
+      CHECK(c.forces_balanced == (c.collective_method == "linear_program"));
+      CHECK_FALSE(c.collectively_jammed);
+      // Only the pinned particle is held: every other one lies on a row that misses it along some axis.
+      CHECK(c.collective.unjammed_particles == packing.size() - 1);
+      CHECK(c.verdict == JammingVerdict::not_jammed);
+      CHECK(c.verdict_text == "not jammed");
+    }
   }
 }
 

@@ -20,6 +20,7 @@
 #include "certify/jamming_certificate.hpp"
 #include "ls/ls_protocol.hpp"
 #include "scene/scene.hpp"
+#include "support/dense_rigidity_matrix.hpp"
 #include "support/lattices.hpp"
 
 using hardpack::BackbonePair;
@@ -36,17 +37,6 @@ ContactRigidity rigidity_of_all_contacts(const Packing& packing, const hardpack:
   const auto members = all_members(packing);
   return hardpack::compute_contact_rigidity(packing, hardpack::backbone_pairs(packing, members, 1e-9), members, 0,
                                             options);
-}
-
-// R (contacts x d N) densely, every particle's columns kept.
-Eigen::MatrixXd dense_rigidity_matrix(const std::vector<BackbonePair>& contacts, std::size_t particles, int d) {
-  Eigen::MatrixXd r = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(contacts.size()), static_cast<Eigen::Index>(particles) * d);
-  for (std::size_t c = 0; c < contacts.size(); ++c)
-    for (int a = 0; a < d; ++a) {
-      r(static_cast<Eigen::Index>(c), contacts[c].i * d + a) -= contacts[c].normal[a];
-      r(static_cast<Eigen::Index>(c), contacts[c].j * d + a) += contacts[c].normal[a];
-    }
-  return r;
 }
 
 // A jammed 3D LS packing (default finish, exactly isostatic), N = 64, with its certificate.
@@ -102,7 +92,7 @@ TEST_CASE("a jammed LS packing: eigenvalue and self-stress agree with dense deco
   CHECK(c.stress_margin < 1e-3);  // the forces' residual is far too small to hide a motion
   const int d = jammed.packing.dimension;
   const std::vector<BackbonePair>& contacts = c.force_balance.contacts;
-  const Eigen::MatrixXd r = dense_rigidity_matrix(contacts, jammed.packing.size(), d);
+  const Eigen::MatrixXd r = hardpack::testing::dense_rigidity_matrix(contacts, jammed.packing.size(), d);
 
   // The smallest eigenvalue of R^T R with the pinned particle's columns and the rattlers' removed.
   std::vector<Eigen::Index> kept;
@@ -187,20 +177,29 @@ TEST_CASE("crystals: the self-stress is equal forces on every contact, and the p
   }
 }
 
-TEST_CASE("linear algebra alone: what it proves is jammed, what it cannot decide is undecided, never a guess") {
+TEST_CASE("linear algebra alone: what it proves is jammed or not jammed, what it cannot decide is undecided") {
   const Jammed jammed = small_jammed_packing();
   const JammingCertificate proven = certify_with(jammed.packing, jammed.contact_tolerance, true, false);
   CHECK(proven.verdict == JammingVerdict::jammed);
   CHECK(proven.collective_method == "rigidity");
 
-  // The same scene stopped at p = 1e4: the programs find it not jammed; the algebra alone must not
-  // claim either answer.
+  // The same scene stopped at p = 1e4: hypostatic, and its floppy motions decide as the programs do.
   const nlohmann::json scene = {{"dimension", 3}, {"particles", {{"count", 64}}}, {"seed", 3},
                                 {"protocol", {{"stop", {{"reduced_pressure", 1e4}}}, {"finish", "none"}}}};
   const hardpack::LsResult early = hardpack::run_ls(hardpack::parse_scene(scene));
-  CHECK(certify_with(early.packing, early.contact_tolerance, true, true).verdict == JammingVerdict::not_jammed);
-  const JammingCertificate open = certify_with(early.packing, early.contact_tolerance, true, false);
-  MESSAGE("p = 1e4 by linear algebra alone: " << open.verdict_text << " (" << open.reason << ")");
+  CHECK(certify_with(early.packing, early.contact_tolerance, false, true).verdict == JammingVerdict::not_jammed);
+  const JammingCertificate floppy = certify_with(early.packing, early.contact_tolerance, true, false);
+  MESSAGE("p = 1e4 by linear algebra alone: " << floppy.verdict_text << " (" << floppy.reason << ")");
+  CHECK(floppy.verdict == JammingVerdict::not_jammed);
+  CHECK(floppy.collective_method == "floppy_motion");
+
+  // Rigid, but with gaps ten times the displacement bound (every radius 1e-5 smaller): neither the
+  // proof nor a floppy motion applies, and the algebra alone must not claim either answer.
+  Packing shrunk = jammed.packing;
+  for (double& radius : shrunk.radii) radius *= 1 - 1e-5;
+  const JammingCertificate open = certify_with(shrunk, 1e-4, true, false);
+  MESSAGE("shrunk by 1e-5, linear algebra alone: " << open.verdict_text << " (" << open.reason << ")");
+  CHECK(open.rigidity.rigid);
   CHECK(open.verdict == JammingVerdict::undecided);
   CHECK(open.verdict_text == "undecided");
   CHECK(open.collective_method == "none");

@@ -22,6 +22,14 @@ std::uint32_t most_coordinated(const std::vector<std::uint8_t>& member, const st
   return best;
 }
 
+std::vector<BackbonePair> closable_pairs(const Packing& packing, const std::vector<std::uint8_t>& member, double bound) {
+  const double closable_gap = 2 * std::sqrt(static_cast<double>(packing.dimension)) * bound;
+  const double r_min = *std::min_element(packing.radii.begin(), packing.radii.end());
+  std::vector<BackbonePair> pairs = backbone_pairs(packing, member, closable_gap / (2 * r_min));
+  std::erase_if(pairs, [&](const BackbonePair& pair) { return pair.surface_gap >= closable_gap; });
+  return pairs;
+}
+
 CollectiveJamming compute_collective_jamming(const Packing& packing, const std::vector<std::uint8_t>& member,
                                              const std::vector<int>& coordination,
                                              const CollectiveJammingOptions& options) {
@@ -51,10 +59,7 @@ CollectiveJamming compute_collective_jamming(const Packing& packing, const std::
     const double limit = i == result.pinned ? 0.0 : 1.0;
     for (int a = 0; a < d; ++a) lp.add_column(-limit, limit, 0);
   }
-  const double closable_gap = 2 * std::sqrt(static_cast<double>(d)) * bound;
-  const double r_min = *std::min_element(packing.radii.begin(), packing.radii.end());
-  for (const BackbonePair& pair : backbone_pairs(packing, member, closable_gap / (2 * r_min))) {
-    if (pair.surface_gap >= closable_gap) continue;
+  for (const BackbonePair& pair : closable_pairs(packing, member, bound)) {
     const int row = lp.add_row(-std::max(pair.surface_gap, 0.0) / bound, lp_infinity);
     for (int a = 0; a < d; ++a) {
       if (pair.normal[a] == 0) continue;

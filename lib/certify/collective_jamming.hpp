@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "certify/backbone_pairs.hpp"
 #include "core/packing.hpp"
 
 namespace hardpack {
@@ -56,6 +57,10 @@ struct CollectiveJamming {
 // lies in the rigid part when there is one (pinning a floppy particle would let the rigid rest
 // translate to the bound).
 std::uint32_t most_coordinated(const std::vector<std::uint8_t>& member, const std::vector<int>& coordination);
+
+// The pairs of members that a motion within the bound D (absolute length) could close: surface gap
+// below 2 sqrt(d) D. The program's constraints, one per pair.
+std::vector<BackbonePair> closable_pairs(const Packing& packing, const std::vector<std::uint8_t>& member, double bound);
 
 // member[i] != 0 marks the backbone (rattlers out); the pinned particle is most_coordinated's.
 CollectiveJamming compute_collective_jamming(const Packing& packing, const std::vector<std::uint8_t>& member,

@@ -7,6 +7,7 @@
 #include <Eigen/SparseCore>
 #include <boost/random/normal_distribution.hpp>
 
+#include "certify/rigidity_matrix.hpp"
 #include "core/random.hpp"
 
 namespace hardpack {
@@ -14,8 +15,6 @@ namespace hardpack {
 ContactRigidity compute_contact_rigidity(const Packing& packing, const std::vector<BackbonePair>& contacts,
                                          const std::vector<std::uint8_t>& member, std::uint32_t pinned,
                                          const ContactRigidityOptions& options) {
-  if (pinned >= member.size() || !member[pinned])
-    throw std::invalid_argument("contact rigidity: the pinned particle must be a member");
   if (!(options.eigenvalue_tolerance > 0) || options.iterations < 1)
     throw std::invalid_argument("contact rigidity: eigenvalue_tolerance must be > 0 and iterations >= 1");
   const auto start = std::chrono::steady_clock::now();
@@ -23,43 +22,27 @@ ContactRigidity compute_contact_rigidity(const Packing& packing, const std::vect
   ContactRigidity result;
   result.contacts = contacts.size();
 
-  std::vector<int> first_column(member.size(), -1);
-  int columns = 0;
-  for (std::uint32_t i = 0; i < member.size(); ++i)
-    if (member[i] && i != pinned) {
-      first_column[i] = columns;
-      columns += d;
-    }
+  const RigidityMatrix assembled = assemble_rigidity_matrix(d, contacts, member, pinned);
+  const Eigen::SparseMatrix<double>& rigidity = assembled.matrix;
+  const Eigen::Index columns = rigidity.cols();
   result.degrees_of_freedom = static_cast<std::size_t>(columns);
   if (columns == 0) {  // a single particle: nothing can move but the translation
     result.rigid = true;
     result.smallest_eigenvalue = 0;
     return result;
   }
-
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(contacts.size() * 2 * d);
-  for (std::size_t c = 0; c < contacts.size(); ++c) {
-    const BackbonePair& pair = contacts[c];
-    if (!member[pair.i] || !member[pair.j])
-      throw std::invalid_argument("contact rigidity: a contact's particles must be members");
-    for (int a = 0; a < d; ++a) {
-      if (first_column[pair.i] >= 0) entries.emplace_back(static_cast<int>(c), first_column[pair.i] + a, -pair.normal[a]);
-      if (first_column[pair.j] >= 0) entries.emplace_back(static_cast<int>(c), first_column[pair.j] + a, pair.normal[a]);
-    }
-  }
-  Eigen::SparseMatrix<double> rigidity(static_cast<Eigen::Index>(contacts.size()), columns);
-  rigidity.setFromTriplets(entries.begin(), entries.end());
+  const auto finish = [&] {
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  };
+  // Fewer contacts than degrees of freedom: R has a kernel by rank-nullity, nothing to factorise.
+  if (rigidity.rows() < columns) return finish();
   const Eigen::SparseMatrix<double> stiffness = rigidity.transpose() * rigidity;
 
   // CHOLMOD's supernodal Cholesky: 12 s at N = 1e4 in 3D, against 46 s for Eigen's simplicial LDL^T.
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> factor;
   factor.cholmod().print = 0;  // "not positive definite" is an answer here, not a warning
   factor.compute(stiffness);
-  const auto finish = [&] {
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
-  };
   if (factor.info() != Eigen::Success) return finish();  // not positive definite: a floppy mode
 
   RandomEngine engine = make_engine(options.seed, RandomStream::directions);

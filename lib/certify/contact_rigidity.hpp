@@ -44,8 +44,9 @@ struct ContactRigidityOptions {
 
 struct ContactRigidity {
   bool rigid = false;               // factorised, and the smallest eigenvalue above the tolerance
-  double smallest_eigenvalue = 0;   // the inverse-iteration estimate (>= the true lambda_min); 0 if K
-                                    // could not be factorised (singular to working precision)
+  double smallest_eigenvalue = 0;   // the inverse-iteration estimate (>= the true lambda_min); 0 if
+                                    // fewer contacts than degrees of freedom, or K could not be
+                                    // factorised (singular to working precision)
   std::size_t contacts = 0;         // rows of R
   std::size_t degrees_of_freedom = 0;  // columns of R: d per member particle, the pinned one left out
   std::vector<double> self_stress;  // when rigid: f as above per contact, mean 1 (empty if it vanishes)

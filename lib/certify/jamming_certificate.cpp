@@ -24,22 +24,30 @@ void decide(JammingCertificate& c) {
   const std::size_t backbone = c.network.backbone_particles;
   const std::size_t unjammed = c.collective.unjammed_particles;
   const double residual = c.force_balance.residual_per_contact;
-  const bool by_rigidity = c.collective_method == "rigidity";
-  const bool all_solved = by_rigidity || c.collective.objectives_solved == c.collective.objectives;
+  const bool by_algebra = c.collective_method == "rigidity" || c.collective_method == "floppy_motion";
+  const bool all_solved = by_algebra || c.collective.objectives_solved == c.collective.objectives;
   c.collectively_jammed = backbone > 0 && all_solved && unjammed == 0;
   c.verdict = JammingVerdict::not_jammed;
   std::ostringstream reason;
   if (backbone == 0) {
     reason << "no backbone: every particle is a rattler at contact tolerance " << c.options.contact_tolerance;
+  } else if (c.collective_method == "floppy_motion") {
+    reason << "floppy motions of the contact network (linear algebra: " << c.collective.objectives_solved << " of "
+           << c.collective.objectives << " random motions close no pair) move " << unjammed << " of " << backbone
+           << " backbone particles by more than " << c.options.floppy.moved_fraction << " of the bound "
+           << c.options.collective.displacement_bound
+           << " mean diameters; the force balance is not solved for a packing that is not jammed";
   } else if (c.collective_method == "none") {
     c.verdict = JammingVerdict::undecided;
     if (!c.options.linear_algebra_first) {
       reason << "neither the linear algebra nor the linear programs were run";
     } else {
       reason << "the linear algebra could not prove it jammed (";
-      if (!c.rigidity.rigid)
-        reason << (c.rigidity_of_loaded_contacts ? "the contacts its forces load leave a floppy mode"
-                                                 : "the contact network has a floppy mode");
+      if (!c.rigidity.rigid && c.rigidity_of_loaded_contacts)
+        reason << "the contacts its forces load leave a floppy mode";
+      else if (!c.rigidity.rigid)
+        reason << "the contact network has a floppy mode, but its floppy motions move only "
+               << c.floppy.found.unjammed_particles << " particles, too few for \"not jammed\"";
       else if (std::isnan(c.gap_motion)) reason << "no balancing stress loads every contact";
       else if (!(c.stress_margin < 1)) reason << "the forces' residual is too large: stress margin " << c.stress_margin;
       else reason << "the contact gaps are too wide: gap motion " << c.gap_motion;
@@ -90,8 +98,13 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   std::vector<BackbonePair> contacts = backbone_pairs(packing, backbone, options.contact_tolerance);
   if (options.linear_algebra_first && any_backbone)
     c.rigidity = compute_contact_rigidity(packing, contacts, backbone, pinned, options.rigidity);
+  // A floppy network: floppy motions may show it not jammed without a program.
+  if (options.linear_algebra_first && any_backbone && !c.rigidity.rigid)
+    c.floppy = find_floppy_motions(packing, backbone, c.network.coordination, options.collective, options.floppy);
+  const bool floppy_decides = static_cast<double>(c.floppy.found.unjammed_particles) >
+                              options.max_unjammed_fraction * static_cast<double>(c.network.backbone_particles);
   ForceBalanceOptions force_options = options.force;
-  force_options.solve_program = force_options.solve_program && options.linear_programs;
+  force_options.solve_program = force_options.solve_program && options.linear_programs && !floppy_decides;
   c.force_balance = compute_force_balance(packing, backbone, std::move(contacts), force_options, c.rigidity.self_stress);
   const ForceBalance& f = c.force_balance;
   c.forces_balanced = f.solved && f.residual_per_contact <= options.force_tolerance;
@@ -122,7 +135,10 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
     for (const BackbonePair& pair : loaded) widest_gap = std::max(widest_gap, pair.surface_gap);
     c.gap_motion = widest_gap / (options.collective.displacement_bound * packing.mean_diameter()) / root_lambda;
   }
-  if (c.forces_balanced && c.stress_margin < 1 && c.gap_motion < options.collective.unjammed_fraction) {
+  if (floppy_decides) {
+    c.collective_method = "floppy_motion";
+    c.collective = c.floppy.found;
+  } else if (c.forces_balanced && c.stress_margin < 1 && c.gap_motion < options.collective.unjammed_fraction) {
     c.collective_method = "rigidity";
     c.collective.unjammed.assign(packing.size(), 0);
     c.collective.largest_displacement.assign(packing.size(), std::numeric_limits<double>::quiet_NaN());
@@ -172,6 +188,12 @@ nlohmann::json certificate_to_json(const JammingCertificate& c) {
         {"of_loaded_contacts", c.rigidity_of_loaded_contacts},
         {"stress_margin", finite_or_null(c.stress_margin)},
         {"gap_motion", finite_or_null(c.gap_motion)}}},
+      {"floppy_motion",
+       {{"tried", c.floppy.found.objectives > 0},
+        {"motions", c.floppy.found.objectives},
+        {"motions_within_constraints", c.floppy.found.objectives_solved},
+        {"moved_particles", c.floppy.found.unjammed_particles},
+        {"constrained_pairs", c.floppy.found.constrained_pairs}}},
       {"collective_jamming",
        {{"collectively_jammed", c.collectively_jammed},
         {"method", c.collective_method},
@@ -185,6 +207,7 @@ nlohmann::json certificate_to_json(const JammingCertificate& c) {
         {"force_tolerance", c.options.force_tolerance},
         {"positive_force", c.options.positive_force},
         {"rigidity_eigenvalue_tolerance", c.options.rigidity.eigenvalue_tolerance},
+        {"floppy_motion_shift", c.options.floppy.shift},
         {"displacement_bound", c.options.collective.displacement_bound},
         {"displacement_bound_absolute", m.displacement_bound},
         {"unjammed_fraction_of_bound", c.options.collective.unjammed_fraction},
@@ -195,6 +218,7 @@ nlohmann::json certificate_to_json(const JammingCertificate& c) {
        {{"contact_network", c.network_seconds},
         {"force_balance", f.seconds},
         {"rigidity", c.rigidity.seconds},
+        {"floppy_motion", c.floppy.found.seconds},
         {"collective_jamming", m.seconds},
         {"total", c.total_seconds}}}};
 }

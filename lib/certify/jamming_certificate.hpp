@@ -8,7 +8,7 @@
 //                              max_unjammed_fraction of the backbone, can move: they belong to
 //                              floppy motions that the d + 1 rattler rule does not catch;
 //   not jammed                 an empty backbone, unbalanced forces, or more unjammed particles;
-//   undecided                  linear_programs off, and the linear algebra could not prove it jammed.
+//   undecided                  linear_programs off, and the linear algebra could not decide.
 //
 // Both questions are first put to linear algebra (contact_rigidity.hpp): one factorisation of the
 // backbone's contact network says whether it is rigid and gives a self-stress. When that stress is
@@ -23,8 +23,13 @@
 // that estimate, the "gap motion" (h_max / D) / sqrt(lambda_min), stays below the unjammed fraction
 // of D. The estimate is first-order, not a bound: a rigorous bound through the stress is ~1e7
 // looser at N = 1000 and would reject every packing; the tests check that the programs agree.
-// Otherwise (a floppy mode, a stress not positive everywhere, wide gaps, or linear_algebra_first
-// off) the linear programs run, and the collective one finds the particles that can move.
+// A network that is not rigid is put to linear algebra too (floppy_motion.hpp): random floppy
+// motions that pass every constraint of the collective program are feasible points of it, and when
+// they move more than max_unjammed_fraction of the backbone by half the bound the packing is not
+// jammed, decided without a program (the force program is then not solved either: a packing that is
+// not jammed has no jamming forces to report). Otherwise (fewer moved, a stress not positive
+// everywhere, wide gaps, or linear_algebra_first off) the linear programs run, and the collective
+// one finds the particles that can move.
 // Measured, 3D N = 1000 from the default finish: lambda_min = 6.6e-7, gap motion 1e-5, stress margin
 // 9e-4; 0.14 s against 3.5 s for the programs.
 // Tolerances: see collective_jamming.hpp (displacement bound, threshold) and sparse_lp.hpp (CLP).
@@ -37,6 +42,7 @@
 #include "analysis/contact_network.hpp"
 #include "certify/collective_jamming.hpp"
 #include "certify/contact_rigidity.hpp"
+#include "certify/floppy_motion.hpp"
 #include "certify/force_balance.hpp"
 #include "core/packing.hpp"
 
@@ -57,6 +63,7 @@ struct JammingCertificateOptions {
   double positive_force = 1e-6;         // in mean forces: the proof needs every contact to carry more
   ForceBalanceOptions force;
   ContactRigidityOptions rigidity;
+  FloppyMotionOptions floppy;
   CollectiveJammingOptions collective;
 };
 
@@ -68,7 +75,7 @@ struct JammingCertificate {
   std::string reason;        // the numbers behind a verdict other than "jammed"
   bool forces_balanced = false;
   bool collectively_jammed = false;  // no unjammed backbone particle
-  std::string collective_method;     // "rigidity", "linear_program", or "none" (undecided)
+  std::string collective_method;     // "rigidity", "floppy_motion", "linear_program", or "none" (undecided)
   JammingCertificateOptions options;
   ContactNetwork network;
   ForceBalance force_balance;
@@ -78,7 +85,8 @@ struct JammingCertificate {
   // forces' residual cannot hide a motion (the proof is rigorous for the closed contacts).
   double stress_margin = std::numeric_limits<double>::quiet_NaN();
   double gap_motion = std::numeric_limits<double>::quiet_NaN();  // (h_max / D) / sqrt(lambda_min), when rigid
-  CollectiveJamming collective;      // the linear program (not run when rigidity decided: objectives = 0)
+  FloppyMotions floppy;              // when the network is not rigid (else not run: objectives = 0)
+  CollectiveJamming collective;      // what decided: the program, the floppy motions, or nothing (rigidity)
   double network_seconds = 0, total_seconds = 0;
 };
 

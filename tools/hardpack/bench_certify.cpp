@@ -1,7 +1,8 @@
 // hardpack bench certify: what the jamming certificate costs, by linear algebra first (the rigidity
 // factorisation, with the linear programs only where it cannot decide) against the linear programs
-// alone, on LS packings made in this run (the default finish, jammed, and the same scene stopped at
-// p = 1e4, not jammed) and on packing files given with --packing. A benchmark, not a test: the
+// alone, on LS packings made in this run (the default finish, jammed; the same scene stopped at
+// p = 1e4, not jammed; without --quick, N = 1e4 at the reference codes' fast setting, hypostatic) and
+// on packing files given with --packing. A benchmark, not a test: the
 // verdicts of both ways are printed side by side.
 #include <cstdio>
 #include <cstdlib>
@@ -24,21 +25,28 @@ namespace hardpack::cli {
 
 namespace {
 
+// The default finish (jammed); stopped at p = 1e4 without a finish (not jammed, wide gaps); the
+// reference codes' fast setting, growth rate 0.03 to p = 1e12 without a finish (hypostatic).
+enum class Making { default_finish, early_stop, fast_no_finish };
+
 struct Case {
   int dimension;
   std::size_t count;
-  bool early_stop;  // p = 1e4 without a finish, else the default finish
+  Making making;
 };
 
 std::string describe(const Case& c) {
   return std::string(c.dimension == 3 ? "3D monodisperse" : "2D bidisperse 1:1.4") + ", " +
-         (c.early_stop ? "p = 1e4, no finish" : "default finish");
+         (c.making == Making::default_finish ? "default finish"
+          : c.making == Making::early_stop   ? "p = 1e4, no finish"
+                                             : "growth 0.03 to p = 1e12, no finish");
 }
 
 LsResult make_packing(const Case& c) {
   nlohmann::json scene = {{"dimension", c.dimension}, {"particles", {{"count", c.count}}}, {"seed", 1}};
   if (c.dimension == 2) scene["particles"]["distribution"] = {{"type", "bidisperse"}, {"ratio", 1.4}, {"fraction_small", 0.5}};
-  if (c.early_stop) scene["protocol"] = {{"stop", {{"reduced_pressure", 1e4}}}, {"finish", "none"}};
+  if (c.making == Making::early_stop) scene["protocol"] = {{"stop", {{"reduced_pressure", 1e4}}}, {"finish", "none"}};
+  if (c.making == Making::fast_no_finish) scene["protocol"] = {{"growth_rate", 0.03}, {"finish", "none"}};
   return run_ls(parse_scene(scene));
 }
 
@@ -88,13 +96,15 @@ int bench_certify(const Arguments& args) {
   }
   double load[3] = {0, 0, 0};
   getloadavg(load, 3);
-  std::printf("hardpack %s (%s) bench certify%s: the jamming certificate by the rigidity proof and by the linear "
+  std::printf("hardpack %s (%s) bench certify%s: the jamming certificate by linear algebra first and by the linear "
               "programs alone, one thread, CPU seconds; load average %.2f %.2f %.2f\n\n",
               HARDPACK_VERSION, HARDPACK_GIT, quick ? " --quick" : "", load[0], load[1], load[2]);
   print_header({"packing", "N", "backbone contacts / isostatic", "verdict", "force balance by", "collective test by",
                 "CPU s", "linear programs only: verdict", "CPU s", "speed-up"});
   const std::size_t n = quick ? 250 : 1000;
-  for (const Case& c : std::vector<Case>{{3, n, false}, {2, n, false}, {3, n, true}}) {
+  std::vector<Case> cases = {{3, n, Making::default_finish}, {2, n, Making::default_finish}, {3, n, Making::early_stop}};
+  if (!quick) cases.push_back({3, 10000, Making::fast_no_finish});
+  for (const Case& c : cases) {
     const LsResult made = make_packing(c);
     print_certified(describe(c), made.packing, made.contact_tolerance);
   }
@@ -107,8 +117,9 @@ int bench_certify(const Arguments& args) {
   std::printf("\nForce balance by linear_algebra: the self-stress of the rigidity factorisation, taken when it is "
               "non-negative and balances; otherwise the program. Collective test by rigidity: the contacts the forces "
               "load are rigid (smallest eigenvalue of R^T R above %.0e) and their gaps move the network by less than "
-              "half the displacement bound; otherwise the randomised program.\n",
-              JammingCertificateOptions{}.rigidity.eigenvalue_tolerance);
+              "half the displacement bound. By floppy_motion: random floppy motions of a network that is not rigid "
+              "close no pair and move more than %.0f%% of the backbone. Otherwise the randomised program.\n",
+              JammingCertificateOptions{}.rigidity.eigenvalue_tolerance, 100 * JammingCertificateOptions{}.max_unjammed_fraction);
   return 0;
 }
 

@@ -1,5 +1,6 @@
-// hardpack certify: is this packing jammed? Force balance, the collective-jamming linear program and
-// a verdict, as JSON (stdout, or -o FILE) with a one-line summary on stderr.
+// hardpack certify: is this packing jammed? Force balance, collective jamming (by linear algebra where
+// it decides, else the linear program) and a verdict, as JSON (stdout, or -o FILE) with a one-line
+// summary on stderr.
 #include <chrono>
 #include <cmath>
 #include <cstdio>

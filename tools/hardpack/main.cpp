@@ -43,13 +43,13 @@ commands:
                        structure of a packing: contacts and rattlers, P(z), C(r), fabric, g(r) and Z(r), bond order
                        (contacts, k nearest, Voronoi), Voronoi cells (k-Gamma, orientational free volume), triclinic
                        cells, Song–Wang–Makse, the jamming certificate (N <= 1e4 unless asked for; above
-                       N = 2000 by linear algebra alone, else undecided);
+                       N = 2000 by linear algebra alone, which may leave it undecided);
                        JSON (stdout without -o), CSV, PNG plots
   certify PACKING.json [-o CERTIFICATE.json] [--forces FILE.csv] [--contact-tolerance X]
                        [--displacement-bound X] [--force-tolerance X] [--objectives K] [--linear-programs] [--quiet]
-                       is it jammed? contact forces, collective jamming (a rigidity proof, else the linear
-                       program of Donev et al.), verdict; JSON (stdout without -o); --linear-programs: skip
-                       the linear algebra and solve the programs
+                       is it jammed? contact forces, collective jamming (a rigidity proof or floppy motions,
+                       else the linear program of Donev et al.), verdict; JSON (stdout without -o);
+                       --linear-programs: skip the linear algebra and solve the programs
   bench engine [--quick] [--large]
                        event-engine speed table (collisions/s, queues, memory, jamming time)
   bench enumeration [--quick]
@@ -59,7 +59,7 @@ commands:
                        what accuracy costs in time: LS stop pressure and growth rate, MC iterations, event
                        queue, Voronoi kernel, contact tolerance (Markdown; JSON report; PNG plots)
   bench certify [--quick] [--packing FILE ...]
-                       the jamming certificate's cost, rigidity proof against the linear programs alone
+                       the jamming certificate's cost, linear algebra first against the linear programs alone
   help                 this text
 )";
 
