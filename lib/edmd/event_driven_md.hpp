@@ -211,20 +211,27 @@ class EventDrivenMD {
   }
 
   // Predicts every particle's event and refills the queue. The bucket width comes from the events
-  // themselves (~4 events per bucket, the calendar spanning 2-4 mean event times), so the queue needs
-  // no history and restarts are reproducible. A few dozen particles share one bucket: its heap is then
-  // cheaper than turning a calendar of near-empty buckets (6 disks: 12 % of an enumeration trial).
+  // themselves, so the queue needs no history and restarts are reproducible: twice the median event
+  // time per particle, a few events per bucket. The median, not the mean: near jamming the caged
+  // particles collide ever faster while rattlers' and shell exits' times stay long, so a mean-based
+  // width put most pending events in the current bucket's heap (13 % of a jamming run in its sift).
+  // A few dozen particles share one bucket: its heap is then cheaper than turning a calendar of
+  // near-empty buckets (6 disks: 12 % of an enumeration trial).
   void predict_all() {
     const std::size_t n = particles_.size();
     std::vector<double> times(n);
-    double sum = 0;
-    std::size_t finite = 0;
-    for (std::uint32_t i = 0; i < n; ++i) {
-      times[i] = predict(i);
-      if (times[i] < never) { sum += times[i]; ++finite; }
+    for (std::uint32_t i = 0; i < n; ++i) times[i] = predict(i);
+    std::vector<double> finite;
+    finite.reserve(n);
+    for (const double t : times)
+      if (t < never) finite.push_back(t);
+    double median = 0;
+    if (!finite.empty()) {
+      const auto middle = finite.begin() + static_cast<std::ptrdiff_t>(finite.size() / 2);
+      std::nth_element(finite.begin(), middle, finite.end());
+      median = *middle;
     }
-    const double mean = finite ? sum / static_cast<double>(finite) : 1.0;
-    const double width = n <= single_bucket_particles ? never : mean > 0 ? 4.0 * mean / static_cast<double>(n) : 1.0;
+    const double width = n <= single_bucket_particles ? never : median > 0 ? 2.0 * median / static_cast<double>(n) : 1.0;
     queue_.reset(n, width, n / 2);
     for (std::uint32_t i = 0; i < n; ++i) queue_.update(i, times[i]);
     kinetic_energy_ = 0;
