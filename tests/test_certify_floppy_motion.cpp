@@ -124,14 +124,39 @@ TEST_CASE("rigid networks yield no floppy motion: triangular and FCC crystals, a
   }
 }
 
-TEST_CASE("a packing stopped at p = 1e4 is hypostatic: its floppy motions run through the backbone") {
+TEST_CASE("a packing stopped at p = 1e4 is hypostatic: its floppy motions run through the backbone, as the program finds") {
   const hardpack::LsResult early = small_ls_packing(1e4);
   const Found found = floppy_motions_of(early.packing, early.contact_tolerance);
   const FloppyMotions& f = found.floppy;
   const auto backbone = static_cast<std::size_t>(std::count(found.backbone.begin(), found.backbone.end(), 1));
+  const hardpack::ContactNetwork network = hardpack::compute_contact_network(early.packing, {early.contact_tolerance});
+  const hardpack::CollectiveJamming program =
+      hardpack::compute_collective_jamming(early.packing, found.backbone, network.coordination);
   MESSAGE("N = 64 at p = 1e4: " << f.found.objectives_solved << " of " << f.found.objectives << " motions kept, "
-                                << f.found.unjammed_particles << " of " << backbone << " backbone particles moved");
+                                << f.found.unjammed_particles << " of " << backbone
+                                << " backbone particles moved; the program: " << program.unjammed_particles);
   CHECK(f.found.objectives_solved == f.found.objectives);
   CHECK(f.found.unjammed_particles > backbone / 2);
+  // Two ways to the same particles: the program's optimum and the floppy motions (the program may
+  // also use the gaps, which are wide here).
+  CHECK(std::abs(static_cast<double>(f.found.unjammed_particles) - static_cast<double>(program.unjammed_particles)) <=
+        0.1 * static_cast<double>(backbone));
   CHECK(check_motions(early.packing, found) > 0);
+}
+
+TEST_CASE("gaps wider than any motion within the bound: no pair to constrain, every motion is kept") {
+  // Simple cubic with every radius 1e-5 smaller: contacts at tolerance 1e-4, but their gaps (1e-5 of
+  // a diameter, 10 bounds) cannot close. The program has no constraint and moves every particle.
+  Packing shrunk = hardpack::testing::simple_cubic(4);
+  for (double& radius : shrunk.radii) radius *= 1 - 1e-5;
+  const Found found = floppy_motions_of(shrunk, 1e-4);
+  const FloppyMotions& f = found.floppy;
+  CHECK(f.found.constrained_pairs == 0);
+  CHECK(f.found.objectives_solved == f.found.objectives);
+  CHECK(f.found.unjammed_particles == shrunk.size() - 1);
+  hardpack::JammingCertificateOptions options;
+  options.contact_tolerance = 1e-4;
+  const hardpack::JammingCertificate c = hardpack::certify_jamming(shrunk, options);
+  CHECK(c.collective_method == "floppy_motion");
+  CHECK(c.verdict == hardpack::JammingVerdict::not_jammed);
 }

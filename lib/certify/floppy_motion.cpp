@@ -74,7 +74,7 @@ FloppyMotions find_floppy_motions(const Packing& packing, const std::vector<std:
     const Eigen::VectorXd dx = x.col(m) * (bound / largest);
     // The program's constraints n . (dx_j - dx_i) >= -max(h, 0) without the gaps' slack, to its
     // tolerance (in units of D): closing no pair, the motion owes nothing to the gaps.
-    if ((r.matrix * dx).minCoeff() < -lp_tolerance * bound) continue;
+    if (r.matrix.rows() > 0 && (r.matrix * dx).minCoeff() < -lp_tolerance * bound) continue;
     ++found.objectives_solved;
     std::vector<double>& motion = result.motions.emplace_back(n * static_cast<std::size_t>(d), 0.0);
     for (std::uint32_t i = 0; i < n; ++i) {

@@ -19,12 +19,14 @@
 //
 // Nothing here is trusted: each motion, scaled to |dx|_inf = D, must close no pair by more than the
 // program's feasibility tolerance (1e-9 D; sparse_lp.hpp), gaps not counted, or it is dropped. A
-// rigid network yields no motion that passes. A particle is moved when a kept motion displaces it by
-// more than moved_fraction (1e-3) of D: six orders above that tolerance, so its displacement is the
-// floppy motion's and not round-off, and owes nothing to the gaps. (The program's own threshold,
-// half the bound, suits an optimum that pushes particles to the bound; a random floppy motion
-// spreads its amplitude: measured on a hypostatic N = 1e4 packing, 64 particles beyond 0.5 D, all
-// 9719 beyond 1e-2 D.)
+// rigid network yields no motion that passes: what is left of a rigid mode u closes some pair by
+// ~sqrt(lambda) |u|, far above the tolerance for lambda >= 1e-10 (the rigidity threshold).
+// A particle is moved when a kept motion displaces it by more than moved_fraction (1e-3) of D. This
+// is not the program's threshold (half the bound, which suits an optimum pushing particles to the
+// bound): a random floppy motion spreads its amplitude, and any displacement in a motion that closes
+// nothing is a real flex, not a rattle within the gaps (the gaps are not used). Measured on a
+// hypostatic N = 1e4 packing: 64 particles beyond 0.5 D, all 9719 beyond 1e-2 D; on a 3D N = 1000
+// packing from the fast setting, 828 moved against 827 unjammed by the program.
 #include <cstdint>
 #include <vector>
 

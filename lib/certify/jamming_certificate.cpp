@@ -45,6 +45,10 @@ void decide(JammingCertificate& c) {
       reason << "the linear algebra could not prove it jammed (";
       if (!c.rigidity.rigid && c.rigidity_of_loaded_contacts)
         reason << "the contacts its forces load leave a floppy mode";
+      else if (!c.rigidity.rigid && !c.floppy.factorised)
+        reason << "the contact network has a floppy mode, and the floppy-motion factorisation failed";
+      else if (!c.rigidity.rigid && c.floppy.found.objectives_solved == 0)
+        reason << "the contact network has a floppy mode, but every motion found closes a pair (none kept)";
       else if (!c.rigidity.rigid)
         reason << "the contact network has a floppy mode, but its floppy motions move only "
                << c.floppy.found.unjammed_particles << " particles, too few for \"not jammed\"";
@@ -73,6 +77,19 @@ void decide(JammingCertificate& c) {
                    : c.verdict == JammingVerdict::jammed_except ? "jammed except " + std::to_string(unjammed) + " particles"
                    : c.verdict == JammingVerdict::undecided     ? "undecided"
                                                                 : "not jammed";
+}
+
+// The particles moved by the floppy motions kept (too few to decide alone) count as unjammed in the
+// program's result too: its random objectives may miss the motions.
+void add_floppy_particles(CollectiveJamming& program, const CollectiveJamming& floppy) {
+  if (floppy.objectives_solved == 0) return;
+  for (std::size_t i = 0; i < program.unjammed.size(); ++i) {
+    if (!floppy.unjammed[i]) continue;
+    program.unjammed[i] = 1;
+    double& kept = program.largest_displacement[i];
+    kept = std::isnan(kept) ? floppy.largest_displacement[i] : std::max(kept, floppy.largest_displacement[i]);
+  }
+  program.unjammed_particles = static_cast<std::size_t>(std::count(program.unjammed.begin(), program.unjammed.end(), 1));
 }
 
 }  // namespace
@@ -147,6 +164,7 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   } else if (options.linear_programs || !any_backbone) {
     c.collective_method = "linear_program";
     c.collective = compute_collective_jamming(packing, backbone, c.network.coordination, options.collective);
+    add_floppy_particles(c.collective, c.floppy.found);
   } else {
     c.collective_method = "none";
   }
@@ -190,6 +208,7 @@ nlohmann::json certificate_to_json(const JammingCertificate& c) {
         {"gap_motion", finite_or_null(c.gap_motion)}}},
       {"floppy_motion",
        {{"tried", c.floppy.found.objectives > 0},
+        {"factorised", c.floppy.factorised},
         {"motions", c.floppy.found.objectives},
         {"motions_within_constraints", c.floppy.found.objectives_solved},
         {"moved_particles", c.floppy.found.unjammed_particles},
@@ -208,6 +227,7 @@ nlohmann::json certificate_to_json(const JammingCertificate& c) {
         {"positive_force", c.options.positive_force},
         {"rigidity_eigenvalue_tolerance", c.options.rigidity.eigenvalue_tolerance},
         {"floppy_motion_shift", c.options.floppy.shift},
+        {"floppy_motion_moved_fraction_of_bound", c.options.floppy.moved_fraction},
         {"displacement_bound", c.options.collective.displacement_bound},
         {"displacement_bound_absolute", m.displacement_bound},
         {"unjammed_fraction_of_bound", c.options.collective.unjammed_fraction},

@@ -24,12 +24,13 @@
 // of D. The estimate is first-order, not a bound: a rigorous bound through the stress is ~1e7
 // looser at N = 1000 and would reject every packing; the tests check that the programs agree.
 // A network that is not rigid is put to linear algebra too (floppy_motion.hpp): random floppy
-// motions that pass every constraint of the collective program are feasible points of it, and when
-// they move more than max_unjammed_fraction of the backbone by half the bound the packing is not
+// motions that close no pair are feasible points of the collective program, and when they move more
+// than max_unjammed_fraction of the backbone (by more than 1e-3 of the bound) the packing is not
 // jammed, decided without a program (the force program is then not solved either: a packing that is
-// not jammed has no jamming forces to report). Otherwise (fewer moved, a stress not positive
-// everywhere, wide gaps, or linear_algebra_first off) the linear programs run, and the collective
-// one finds the particles that can move.
+// not jammed has no jamming forces to report; forces_csv writes NaN). Otherwise (fewer moved, a
+// stress not positive everywhere, wide gaps, or linear_algebra_first off) the linear programs run,
+// and the collective one finds the particles that can move; the particles the floppy motions moved
+// are added to them, so that the verdict never contradicts a motion found.
 // Measured, 3D N = 1000 from the default finish: lambda_min = 6.6e-7, gap motion 1e-5, stress margin
 // 9e-4; 0.14 s against 3.5 s for the programs.
 // Tolerances: see collective_jamming.hpp (displacement bound, threshold) and sparse_lp.hpp (CLP).
