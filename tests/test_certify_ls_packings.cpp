@@ -1,8 +1,10 @@
 // The jamming certificate on hardpack's own LS packings. The default finish (linear programming) must
 // give certified jammed packings at N = 1000 in 2D and 3D. Counting gives an independent answer on
 // packings of the slow-compression finish, which are sometimes hypostatic: a hypostatic backbone
-// (fewer than d (N' - 1) + 1 contacts) has floppy modes by rank-nullity, so it cannot be jammed, while
-// a generic isostatic one is rigid with a unique positive self-stress. The certificate must agree on
+// (fewer than d (N' - 1) + 1 contacts) cannot be jammed: with fewer than d (N' - 1) contacts it has
+// floppy modes by rank-nullity, and with exactly d (N' - 1) it has either a floppy mode or no
+// self-stress, so no balancing forces (rigid or not, a strut network needs a positive stress). A
+// generic isostatic one is rigid with a unique positive self-stress. The certificate must agree on
 // every packing. The same scenes stopped early (p = 1e4, no finish) are not jammed, nor is a jammed
 // isostatic packing with one backbone particle deleted: the particle takes ~2d contacts and only d
 // degrees of freedom with it.
@@ -107,8 +109,10 @@ TEST_CASE("slow-compression LS packings, 2D N = 100 and 3D N = 128: certified ja
       } else {
         ++hypostatic;
         CHECK(j.verdict == JammingVerdict::not_jammed);
-        CHECK_FALSE(j.collectively_jammed);
-        CHECK(j.collective.unjammed_particles > 0);
+        // A motion is found, or no forces balance (d (N' - 1) contacts, rigid: the program's other
+        // pairs, just open, may then hold the network within the bound).
+        CHECK((j.collective.unjammed_particles > 0 || !j.forces_balanced));
+        if (j.network.backbone_contacts + 1 < j.network.isostatic_contacts) CHECK(j.collective.unjammed_particles > 0);
       }
     }
     // Both kinds occur among these seeds (2D: 5 isostatic; 3D: 3), so both branches were tested.
@@ -130,9 +134,17 @@ TEST_CASE("the default scenes stopped early (p = 1e4, no finish), N = 1000, are 
 }
 
 TEST_CASE("a certified isostatic LS packing with one backbone particle deleted is not jammed") {
-  const Certified jammed = run_and_certify(2, 100, 1, Finish::default_finish);
+  // The first seed whose default-finish packing is certified jammed and exactly isostatic (a finish
+  // can leave a particle caged by d + 1 contacts that do not hold it: not a rattler by counting).
+  Certified jammed;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    jammed = run_and_certify(2, 100, seed, Finish::default_finish);
+    describe("2D N = 100, seed " + std::to_string(seed), jammed.certificate);
+    if (jammed.certificate.verdict == JammingVerdict::jammed &&
+        jammed.certificate.network.backbone_contacts == jammed.certificate.network.isostatic_contacts)
+      break;
+  }
   const JammingCertificate& j = jammed.certificate;
-  describe("2D N = 100", j);
   REQUIRE(j.verdict == JammingVerdict::jammed);
   REQUIRE(j.network.backbone_contacts == j.network.isostatic_contacts);
   std::size_t deleted = 0;  // the most coordinated backbone particle

@@ -56,6 +56,13 @@ class EventDrivenMD {
     neighbours_.initialise(box, shell, n);
   }
 
+  // A new neighbour-list shell, taking effect at the next restart() (which rebuilds the lists).
+  void set_shell(double shell) {
+    if (shell == shell_) return;
+    shell_ = shell;
+    neighbours_.initialise(box_, shell, particles_.size());
+  }
+
   // Sets the state at time 0 (positions anywhere: they are wrapped) and predicts every event.
   // Particles are stored in the order of a coarse spatial grid, so that neighbours sit close in memory
   // (large N is otherwise limited by cache misses); every public index is the caller's own.

@@ -22,6 +22,15 @@ namespace {
 
 // Windows during the start phase: one collision per particle between rescalings.
 constexpr double start_window_collisions = 1.0;
+
+// The neighbour-list shell for the next checkpoint window: the scene's, until the pressure says the
+// cages are narrower. A particle at reduced pressure p rattles over ~d/p of a diameter, so a shell of
+// 5/p (at least 0.02) still leaves it many collisions per rebuild, and lists that hold only the
+// first neighbours: jam N = 1e4 at the fast setting -27 % CPU, as 2/3 of its collisions come after
+// p = 5e4. Fluids below p ~ 25 (3D, phi < 0.55) keep the scene's shell.
+double neighbour_shell(double scene_shell, double reduced_pressure) {
+  return reduced_pressure > 0 ? std::min(scene_shell, std::max(0.02, 5.0 / reduced_pressure)) : scene_shell;
+}
 // NVE windows (growth off): re-base time every this many collisions per particle.
 constexpr double nve_window_collisions = 20.0;
 
@@ -125,7 +134,10 @@ class LsRun {
         x[i][k] = state_.positions[i * Dim + k];
         v[i][k] = state_.velocities[i * Dim + k];
       }
-    if (fresh) slot->restart(x, v, growth);
+    if (fresh) {
+      slot->set_shell(neighbour_shell(scene_.engine.shell, state_.reduced_pressure));
+      slot->restart(x, v, growth);
+    }
     else slot->continue_with(v, growth);
     return *slot;
   }
