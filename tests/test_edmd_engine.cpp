@@ -11,9 +11,11 @@
 #include <vector>
 
 #include <boost/random/exponential_distribution.hpp>
+#include <boost/random/mersenne_twister.hpp>
 #include <boost/random/normal_distribution.hpp>
 #include <boost/random/uniform_01.hpp>
 #include <boost/random/uniform_int_distribution.hpp>
+#include <boost/random/uniform_real_distribution.hpp>
 
 #include "core/random.hpp"
 #include "edmd/calendar_queue.hpp"
@@ -56,6 +58,36 @@ long double root_relative_error(double x, const Vec3& dv, double sigma, double r
   return std::fabs(f) / (std::fabs(slope) * lt);
 }
 
+// The first time at which |dx + dv t| = sigma + a t, by bisection on the squared gap in long double:
+// bracketed by the gap's minimum (or, when growth outpaces the motion, by doubling). Never if none.
+double first_contact_by_bisection(const Vec3& dx, const Vec3& dv, double sigma, double rate) {
+  auto gap = [&](long double t) {
+    long double d2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const long double x = static_cast<long double>(dx[k]) + static_cast<long double>(dv[k]) * t;
+      d2 += x * x;
+    }
+    const long double s = static_cast<long double>(sigma) + static_cast<long double>(rate) * t;
+    return d2 - s * s;
+  };
+  const long double a = static_cast<long double>(dv.squaredNorm()) - static_cast<long double>(rate) * rate;
+  const long double b = static_cast<long double>(dx.dot(dv)) - static_cast<long double>(sigma) * rate;
+  long double high;
+  if (a > 0) {
+    high = -b / a;  // where the gap is smallest
+    if (high <= 0 || gap(high) > 0) return never;
+  } else {
+    high = 1;
+    while (gap(high) > 0) high *= 2;
+  }
+  long double low = 0;
+  for (int k = 0; k < 200; ++k) {
+    const long double middle = 0.5L * (low + high);
+    (gap(middle) > 0 ? low : high) = middle;
+  }
+  return static_cast<double>(high);
+}
+
 TEST_CASE("predict_collision: pairs with exact collision times") {
   SUBCASE("head-on, 3D and 2D") {
     CHECK(predict_collision<3>(Vec3(3, 0, 0), Vec3(-1, 0, 0), 1.0, 0.0) == 2.0);
@@ -71,6 +103,38 @@ TEST_CASE("predict_collision: pairs with exact collision times") {
     CHECK(predict_collision<3>(Vec3(3, 2, 0), Vec3(-1, 0, 0), 1.0, 0.0) == never);
     CHECK(predict_collision<2>(Vec2(3, 1.5), Vec2(-1, 0), 1.0, 0.0) == never);
   }
+}
+
+TEST_CASE("predict_collision: a horizon drops only pairs that meet after it") {
+  // Head-on at unit speed from 3 sigma apart: contact at t = 2 (1 with growth at rate 1). The bound
+  // C / (-2B) is 4/3: a horizon below it drops the pair, one between it and 2 need not.
+  CHECK(predict_collision<3>(Vec3(3, 0, 0), Vec3(-1, 0, 0), 1.0, 0.0, 2.5) == 2.0);
+  CHECK(predict_collision<3>(Vec3(3, 0, 0), Vec3(-1, 0, 0), 1.0, 0.0, 1.2) == never);
+  CHECK(predict_collision<3>(Vec3(3, 0, 0), Vec3(-1, 0, 0), 1.0, 1.0, 1.2) == 1.0);
+  // Touching and approaching: now, whatever the horizon.
+  CHECK(predict_collision<3>(Vec3(1, 0, 0), Vec3(-1, 0, 0), 1.0, 0.0, 1e-300) == 0.0);
+  // Random pairs, with and without growth: the meeting time solved independently (bisection on the
+  // squared distance) is kept exactly when it lies before the horizon.
+  boost::random::mt19937_64 rng(5);
+  boost::random::uniform_real_distribution<double> u(-1.0, 1.0);
+  int kept = 0, dropped = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Vec3 dx = Vec3(u(rng), u(rng), u(rng)) * 2.0, dv(u(rng), u(rng), u(rng));
+    if (dx.norm() <= 1.0) continue;
+    const double rate = trial % 2 ? 0.0 : 0.3 * std::fabs(u(rng));
+    const double horizon = std::fabs(u(rng)) * 3.0;
+    const double t = predict_collision<3>(dx, dv, 1.0, rate, horizon);
+    const double exact = first_contact_by_bisection(dx, dv, 1.0, rate);
+    if (exact < horizon * (1 - 1e-9)) {
+      REQUIRE(t == doctest::Approx(exact).epsilon(1e-9));
+      ++kept;
+    } else if (exact > horizon * (1 + 1e-9)) {
+      REQUIRE((t == never || t >= horizon * (1 - 1e-9)));
+      ++dropped;
+    }
+  }
+  CHECK(kept > 1000);
+  CHECK(dropped > 1000);
 }
 
 TEST_CASE("predict_collision: grazing pairs") {

@@ -275,7 +275,7 @@ class EventDrivenMD {
       const Particle& pj = particles_[j];
       const Vector dx = pj.x + pj.v * (now_ - pj.t) + neighbours_.image_shift(NeighbourList<Dim>::image_of(entry)) - pi.x;
       const double sum = ri + pj.r;
-      const double t = now_ + predict_collision<Dim>(dx, pj.v - pi.v, sum * scale, sum * rate);
+      const double t = now_ + predict_collision<Dim>(dx, pj.v - pi.v, sum * scale, sum * rate, best - now_);
       if (t < best) {
         best = t;
         partner = entry;
