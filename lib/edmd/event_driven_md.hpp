@@ -115,6 +115,11 @@ class EventDrivenMD {
       return {EventKind::shell_exit, external_of_[i], external_of_[i], t};
     }
     const std::uint32_t j = NeighbourList<Dim>::index_of(e.partner);
+    // Everything a collision reads first, requested at once: at N = 1e5 these are misses to memory,
+    // and issued together they cost one latency instead of three.
+    __builtin_prefetch(&particles_[j]);
+    __builtin_prefetch(neighbours_.neighbours(j).data());
+    __builtin_prefetch(neighbours_.neighbours(i).data());
     if (counters_[j] != e.partner_counter) {
       synchronise(i);
       queue_.update(i, predict(i));
@@ -257,6 +262,13 @@ class EventDrivenMD {
     p.t = now_;
   }
 
+  // Every neighbour's cache line requested before the first is used: at N = 1e5 the particles no
+  // longer fit in cache, and the misses then overlap (+8 % collisions/s measured; none at 1e3-1e4).
+  void prefetch_neighbours(std::uint32_t i) const {
+    for (const std::uint32_t entry : neighbours_.neighbours(i))
+      __builtin_prefetch(&particles_[NeighbourList<Dim>::index_of(entry)]);
+  }
+
   // Earliest event of particle i (already synchronised to now): stores it and returns its time.
   double predict(std::uint32_t i) {
     const Particle& pi = particles_[i];
@@ -266,10 +278,7 @@ class EventDrivenMD {
     double best = now_ + predict_shell_exit<Dim>(pi.x - neighbours_.centre(i), pi.v,
                                                  neighbours_.ball_radius(i) - ri * scale, ri * rate);
     std::uint32_t partner = no_partner;
-    // Every neighbour's cache line requested before the first is used: at N = 1e5 the particles no
-    // longer fit in cache, and the misses then overlap (+8 % collisions/s measured; none at 1e3-1e4).
-    for (const std::uint32_t entry : neighbours_.neighbours(i))
-      __builtin_prefetch(&particles_[NeighbourList<Dim>::index_of(entry)]);
+    prefetch_neighbours(i);
     for (const std::uint32_t entry : neighbours_.neighbours(i)) {
       const std::uint32_t j = NeighbourList<Dim>::index_of(entry);
       const Particle& pj = particles_[j];
@@ -301,6 +310,7 @@ class EventDrivenMD {
     ++counters_[i];
     ++counters_[j];
     ++collisions_;
+    prefetch_neighbours(j);  // arrives while i's prediction runs
     queue_.update(i, predict(i));
     queue_.update(j, predict(j));
   }
