@@ -1,8 +1,11 @@
 // hardpack bench engine: the event engine's speed table (a benchmark, not a test). Every figure is
 // measured in this run, baselines included, so ratios hold on a machine whose speed drifts.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <numeric>
+#include <random>
 #include <string>
 #include <sys/resource.h>
 #include <vector>
@@ -60,21 +63,59 @@ struct Timing {
   double reduced_pressure = 0;
 };
 
+// NVE at the fluid's packing fraction for collisions_per_particle per particle, at least min_collisions
+// (small systems then run long enough to time).
 template <class Growth, class Queue>
-Timing time_nve(const Fluid& f, double collisions_per_particle, const Growth& growth, double shell) {
+Timing time_nve(const Fluid& f, double collisions_per_particle, double min_collisions, const Growth& growth, double shell) {
   EventDrivenMD<3, Growth, Queue> md(f.box, f.radii, shell);
   md.restart(f.x, f.v, growth);
   md.run(f.x.size());  // warm-up: one collision per particle
   md.reset_measurements();
   const std::uint64_t before = md.collisions();
   const double start = cpu_seconds();
-  md.run(static_cast<std::uint64_t>(collisions_per_particle * static_cast<double>(f.x.size())));
+  md.run(static_cast<std::uint64_t>(std::max(min_collisions, collisions_per_particle * static_cast<double>(f.x.size()))));
   const double seconds = cpu_seconds() - start;
   Timing t;
   t.collisions_per_second = static_cast<double>(md.collisions() - before) / seconds;
   t.bytes_per_particle = static_cast<double>(md.bytes()) / static_cast<double>(f.x.size());
   t.reduced_pressure = 1.0 + md.virial_sum() / (2.0 * md.kinetic_energy_integral());
   return t;
+}
+
+// Median and range of repeated measurements, as "median" and "min-max".
+struct Spread {
+  double median = 0, low = 0, high = 0;
+};
+Spread spread_of(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return {values[values.size() / 2], values.front(), values.back()};
+}
+std::string range_note(const Spread& s, std::size_t rounds, const char* format) {
+  if (rounds < 2) return "one run";
+  return "median of " + std::to_string(rounds) + " alternating runs, " + format_number(format, s.low) + "-" +
+         format_number(format, s.high);
+}
+
+volatile std::uint64_t end_of_chain = 0;
+
+// Nanoseconds per load when every load depends on the previous one and lands on a random cache line
+// of a `bytes` working set: the machine's cache or memory latency at that size. At N = 1e5 the
+// engine's 19 MB exceed this machine's last-level cache, and its speed follows the memory's.
+double random_load_latency_ns(std::size_t bytes) {
+  constexpr std::size_t line = 64 / sizeof(std::uint64_t);
+  const std::size_t lines = bytes / 64;
+  std::vector<std::uint64_t> order(lines);
+  std::iota(order.begin(), order.end(), std::uint64_t{0});
+  std::shuffle(order.begin(), order.end(), std::mt19937_64(1));  // any order will do: std is enough
+  std::vector<std::uint64_t> next(lines * line);
+  for (std::size_t k = 0; k < lines; ++k) next[order[k] * line] = order[(k + 1) % lines] * line;
+  constexpr std::size_t loads = 20'000'000;
+  std::uint64_t at = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < loads; ++k) at = next[at];
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  end_of_chain = at;  // the chain's result is used, so the loads are not optimised away
+  return seconds / loads * 1e9;
 }
 
 double peak_rss_mb() {
@@ -96,10 +137,10 @@ int bench(const Arguments& args) {
   if (!args.empty() && args[0] == "certify") return bench_certify(args);
   if (args.empty() || args[0] != "engine")
     throw ValidationError("bench: expected 'bench engine|enumeration|accuracy|certify [options]'");
-  bool quick = false, large = false;
+  bool quick = false, million = false;
   for (std::size_t k = 1; k < args.size(); ++k) {
     if (args[k] == "--quick") quick = true;
-    else if (args[k] == "--large") large = true;
+    else if (args[k] == "--large") million = true;
     else throw ValidationError("bench engine: unknown option " + args[k]);
   }
   const double shell = EngineOptions{}.shell;
@@ -109,32 +150,60 @@ int bench(const Arguments& args) {
   print_row("measurement", "value", "note");
   std::printf("|%s|%s|%s|\n", std::string(60, '-').c_str(), std::string(20, '-').c_str(), std::string(36, '-').c_str());
 
+  // The smallest and largest systems, both queues and the growth policy are measured in alternation,
+  // several rounds, and each ratio taken within a round: at N = 1e5 the engine waits on memory, whose
+  // speed on a shared machine drifts by 2x over minutes.
   const std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{1000, 10000} : std::vector<std::size_t>{1000, 10000, 100000};
-  double rate_small = 0, rate_large = 0;
-  for (std::size_t n : sizes) {
-    const Fluid f = make_fluid(n, 0.5, 7);
-    const Timing calendar = time_nve<FixedSize, CalendarQueue>(f, per_particle, FixedSize{1.0}, shell);
-    print_row("NVE phi=0.5 N=" + std::to_string(n) + ", calendar queue: collisions/s",
-              format_number("%.3g", calendar.collisions_per_second),
-              "p = " + format_number("%.3f", calendar.reduced_pressure) + " (Carnahan-Starling 13.000)");
-    if (n == sizes.front()) rate_small = calendar.collisions_per_second;
-    if (n == sizes.back()) {
-      rate_large = calendar.collisions_per_second;
-      const Timing heap = time_nve<FixedSize, HeapQueue>(f, per_particle, FixedSize{1.0}, shell);
-      print_row("NVE phi=0.5 N=" + std::to_string(n) + ", Boost.Heap queue: collisions/s",
-                format_number("%.3g", heap.collisions_per_second), "");
-      print_row("  calendar / heap at N=" + std::to_string(n), format_number("%.3f", calendar.collisions_per_second / heap.collisions_per_second),
-                "target >= 1.3 at N=1e5");
-      const Timing growth_off = time_nve<LinearGrowth, CalendarQueue>(f, per_particle, LinearGrowth{1.0, 0.0}, shell);
-      print_row("  growth compiled in, rate 0: collisions/s", format_number("%.3g", growth_off.collisions_per_second), "");
-      print_row("  growth compiled out / compiled in at rate 0",
-                format_number("%.3f", calendar.collisions_per_second / growth_off.collisions_per_second),
-                "scenes without growth run the former");
-      print_row("  engine memory per particle (bytes)", format_number("%.0f", calendar.bytes_per_particle), "target <= 200");
-    }
+  const std::size_t rounds = quick ? 1 : 3;
+  const double min_collisions = quick ? 2e5 : 1e6;
+  std::vector<Fluid> fluids;
+  for (std::size_t n : sizes) fluids.push_back(make_fluid(n, 0.5, 7));
+  const Fluid& small = fluids.front();
+  const Fluid& large = fluids.back();
+  std::vector<double> small_rates, large_rates, heap_rates, growth_rates, size_ratios, queue_ratios, growth_ratios;
+  Timing small_timing, large_timing;
+  for (std::size_t round = 0; round < rounds; ++round) {
+    small_timing = time_nve<FixedSize, CalendarQueue>(small, per_particle, min_collisions, FixedSize{1.0}, shell);
+    large_timing = time_nve<FixedSize, CalendarQueue>(large, per_particle, min_collisions, FixedSize{1.0}, shell);
+    const Timing heap = time_nve<FixedSize, HeapQueue>(large, per_particle, min_collisions, FixedSize{1.0}, shell);
+    const Timing growth_off = time_nve<LinearGrowth, CalendarQueue>(large, per_particle, min_collisions, LinearGrowth{1.0, 0.0}, shell);
+    small_rates.push_back(small_timing.collisions_per_second);
+    large_rates.push_back(large_timing.collisions_per_second);
+    heap_rates.push_back(heap.collisions_per_second);
+    growth_rates.push_back(growth_off.collisions_per_second);
+    size_ratios.push_back(large_rates.back() / small_rates.back());
+    queue_ratios.push_back(large_rates.back() / heap_rates.back());
+    growth_ratios.push_back(large_rates.back() / growth_rates.back());
   }
-  print_row("collisions/s at N=" + std::to_string(sizes.back()) + " / at N=" + std::to_string(sizes.front()),
-            format_number("%.3f", rate_large / rate_small), "O(1) per event: target >= 0.75");
+  auto print_rate = [&](std::size_t n, const std::string& queue, const std::vector<double>& rates, double pressure) {
+    const Spread s = spread_of(rates);
+    std::string note = range_note(s, rates.size(), "%.3g");
+    if (pressure > 0) note = "p = " + format_number("%.3f", pressure) + " (Carnahan-Starling 13.000); " + note;
+    print_row("NVE phi=0.5 N=" + std::to_string(n) + ", " + queue + ": collisions/s", format_number("%.3g", s.median), note);
+  };
+  print_rate(small.x.size(), "calendar queue", small_rates, small_timing.reduced_pressure);
+  for (std::size_t k = 1; k + 1 < fluids.size(); ++k) {
+    const Timing middle = time_nve<FixedSize, CalendarQueue>(fluids[k], per_particle, min_collisions, FixedSize{1.0}, shell);
+    print_rate(fluids[k].x.size(), "calendar queue", {middle.collisions_per_second}, middle.reduced_pressure);
+  }
+  const std::string at_large = "N=" + std::to_string(large.x.size());
+  print_rate(large.x.size(), "calendar queue", large_rates, large_timing.reduced_pressure);
+  print_rate(large.x.size(), "Boost.Heap queue", heap_rates, 0);
+  const Spread queue = spread_of(queue_ratios);
+  print_row("  calendar / heap at " + at_large, format_number("%.3f", queue.median),
+            range_note(queue, rounds, "%.2f") + "; target >= 1.3 at N=1e5");
+  print_rate(large.x.size(), "growth compiled in, rate 0", growth_rates, 0);
+  const Spread growth = spread_of(growth_ratios);
+  print_row("  growth compiled out / compiled in at rate 0", format_number("%.3f", growth.median),
+            range_note(growth, rounds, "%.2f") + "; scenes without growth run the former");
+  print_row("  engine memory per particle (bytes)", format_number("%.0f", large_timing.bytes_per_particle), "target <= 200");
+  for (const std::size_t megabytes : {2, 32})
+    print_row("  random-load latency, " + std::to_string(megabytes) + " MB working set (ns)",
+              format_number("%.0f", random_load_latency_ns(megabytes << 20)),
+              megabytes == 2 ? "the N=1e3-1e4 regime (cache)" : "the N=1e5 regime (memory)");
+  const Spread size = spread_of(size_ratios);
+  print_row("collisions/s at " + at_large + " / at N=" + std::to_string(small.x.size()), format_number("%.3f", size.median),
+            range_note(size, rounds, "%.2f") + "; O(1) per event: target >= 0.75");
 
   // Jamming: the fast setting without finish, and both finishes, at the sizes that fit.
   // gamma = 0.03 without finish is the reference codes' fast setting (phi_J ~ 0.637, hypostatic
@@ -149,7 +218,7 @@ int bench(const Arguments& args) {
                                {1000, 0.01, JammingFinish::linear_programming},
                                {1000, 0.01, JammingFinish::slow_compression}};
   if (!quick) jams.push_back({10000, 0.03, JammingFinish::none});
-  if (large) jams.push_back({1000000, 0.03, JammingFinish::none});
+  if (million) jams.push_back({1000000, 0.03, JammingFinish::none});
   for (const JamCase& jam : jams) {
     Scene scene;
     scene.dimension = 3;
