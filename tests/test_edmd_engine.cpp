@@ -77,6 +77,7 @@ double first_contact_by_bisection(const Vec3& dx, const Vec3& dv, double sigma, 
     high = -b / a;  // where the gap is smallest
     if (high <= 0 || gap(high) > 0) return never;
   } else {
+    if (a == 0 && b >= 0) return never;  // the gap never shrinks
     high = 1;
     while (gap(high) > 0) high *= 2;
   }
@@ -107,21 +108,28 @@ TEST_CASE("predict_collision: pairs with exact collision times") {
 
 TEST_CASE("predict_collision: a horizon drops only pairs that meet after it") {
   // Head-on at unit speed from 3 sigma apart: contact at t = 2 (1 with growth at rate 1). The bound
-  // C / (-2B) is 4/3: a horizon below it drops the pair, one between it and 2 need not.
+  // C / (-2B) is 4/3: a horizon below it drops the pair; one between 4/3 and 2 need not, and does not.
   CHECK(predict_collision<3>(Vec3(3, 0, 0), Vec3(-1, 0, 0), 1.0, 0.0, 2.5) == 2.0);
+  CHECK(predict_collision<3>(Vec3(3, 0, 0), Vec3(-1, 0, 0), 1.0, 0.0, 1.5) == 2.0);
   CHECK(predict_collision<3>(Vec3(3, 0, 0), Vec3(-1, 0, 0), 1.0, 0.0, 1.2) == never);
   CHECK(predict_collision<3>(Vec3(3, 0, 0), Vec3(-1, 0, 0), 1.0, 1.0, 1.2) == 1.0);
-  // Touching and approaching: now, whatever the horizon.
+  // Outgrown (A < 0): at rest 3 sigma apart with the contact distance growing at rate 1, they meet at
+  // t = 2, below the bound C / (-2B) = 4, which therefore must not be applied.
+  CHECK(predict_collision<3>(Vec3(3, 0, 0), Vec3(0, 0, 0), 1.0, 1.0, 3.0) == 2.0);
+  // Touching and approaching: now, whatever the horizon, 0 included.
   CHECK(predict_collision<3>(Vec3(1, 0, 0), Vec3(-1, 0, 0), 1.0, 0.0, 1e-300) == 0.0);
-  // Random pairs, with and without growth: the meeting time solved independently (bisection on the
-  // squared distance) is kept exactly when it lies before the horizon.
+  CHECK(predict_collision<3>(Vec3(1, 0, 0), Vec3(-1, 0, 0), 1.0, 0.0, 0.0) == 0.0);
+  // Random pairs, half without growth and half growing, some outgrowing their relative motion
+  // (A < 0): the meeting time solved independently (bisection on the squared distance) is kept
+  // exactly when it lies before the horizon, and pairs that meet later are dropped by the bound.
   boost::random::mt19937_64 rng(5);
   boost::random::uniform_real_distribution<double> u(-1.0, 1.0);
-  int kept = 0, dropped = 0;
+  int kept = 0, beyond = 0, dropped_by_bound = 0, outgrown = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     const Vec3 dx = Vec3(u(rng), u(rng), u(rng)) * 2.0, dv(u(rng), u(rng), u(rng));
     if (dx.norm() <= 1.0) continue;
-    const double rate = trial % 2 ? 0.0 : 0.3 * std::fabs(u(rng));
+    const double rate = trial % 2 ? 0.0 : 1.5 * std::fabs(u(rng));
+    if (dv.squaredNorm() < rate * rate) ++outgrown;
     const double horizon = std::fabs(u(rng)) * 3.0;
     const double t = predict_collision<3>(dx, dv, 1.0, rate, horizon);
     const double exact = first_contact_by_bisection(dx, dv, 1.0, rate);
@@ -130,11 +138,14 @@ TEST_CASE("predict_collision: a horizon drops only pairs that meet after it") {
       ++kept;
     } else if (exact > horizon * (1 + 1e-9)) {
       REQUIRE((t == never || t >= horizon * (1 - 1e-9)));
-      ++dropped;
+      ++beyond;
+      if (t == never && exact < never) ++dropped_by_bound;
     }
   }
   CHECK(kept > 1000);
-  CHECK(dropped > 1000);
+  CHECK(beyond > 1000);
+  CHECK(dropped_by_bound > 100);
+  CHECK(outgrown > 1000);
 }
 
 TEST_CASE("predict_collision: grazing pairs") {

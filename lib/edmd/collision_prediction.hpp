@@ -15,8 +15,8 @@ namespace hardpack {
 
 inline constexpr double never = std::numeric_limits<double>::infinity();
 
-// `horizon` is the time of the earliest event already known for the particle: a pair that cannot meet
-// before it returns never without a square root. With A >= 0 and C > 0, sqrt(D) <= |B|, so the root
+// `horizon` (a time from now, >= 0) is the earliest event already known for the particle: a pair that
+// cannot meet before it returns never without a square root. With A >= 0 and C > 0, sqrt(D) <= |B|, so the root
 // is at least C / (-2B) (Smallenburg's EDMD code uses the same bound).
 template <int Dim>
 inline double predict_collision(const Vec<Dim>& dx, const Vec<Dim>& dv, double sigma, double sigma_rate,
@@ -27,7 +27,7 @@ inline double predict_collision(const Vec<Dim>& dx, const Vec<Dim>& dv, double s
   // One test decides most pairs: receding and not outgrown (B >= 0, A >= 0, C > 0), or meeting only
   // after the horizon. It is mostly true, so well predicted; "receding" alone is a coin toss that the
   // branch predictor lost (a third of the prediction time; collisions/s +30-40 % with this test).
-  if (a >= 0 && c + 2.0 * b * horizon >= 0) return never;
+  if (a >= 0 && c + 2.0 * b * horizon > 0) return never;
   if (b >= 0 && a >= 0) return never;  // receding from contact (C <= 0)
   if (c <= 0) {
     // Touching, or overlapping by round-off: collide now if the surfaces approach. If they separate

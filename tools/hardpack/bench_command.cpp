@@ -82,17 +82,18 @@ Timing time_nve(const Fluid& f, double collisions_per_particle, double min_colli
   return t;
 }
 
-// Median and range of repeated measurements, as "median" and "min-max".
+// Median and range of repeated measurements (an odd count: 1 or 3 rounds).
 struct Spread {
   double median = 0, low = 0, high = 0;
+  std::size_t count = 0;
 };
 Spread spread_of(std::vector<double> values) {
   std::sort(values.begin(), values.end());
-  return {values[values.size() / 2], values.front(), values.back()};
+  return {values[values.size() / 2], values.front(), values.back(), values.size()};
 }
-std::string range_note(const Spread& s, std::size_t rounds, const char* format) {
-  if (rounds < 2) return "one run";
-  return "median of " + std::to_string(rounds) + " alternating runs, " + format_number(format, s.low) + "-" +
+std::string range_note(const Spread& s, const char* format) {
+  if (s.count < 2) return "one run";
+  return "median of " + std::to_string(s.count) + " alternating runs, " + format_number(format, s.low) + "-" +
          format_number(format, s.high);
 }
 
@@ -102,19 +103,22 @@ volatile std::uint64_t end_of_chain = 0;
 // of a `bytes` working set: the machine's cache or memory latency at that size. At N = 1e5 the
 // engine's 19 MB exceed this machine's last-level cache, and its speed follows the memory's.
 double random_load_latency_ns(std::size_t bytes) {
-  constexpr std::size_t line = 64 / sizeof(std::uint64_t);
+  constexpr std::size_t words_per_line = 64 / sizeof(std::uint64_t);
   const std::size_t lines = bytes / 64;
   std::vector<std::uint64_t> order(lines);
   std::iota(order.begin(), order.end(), std::uint64_t{0});
   std::shuffle(order.begin(), order.end(), std::mt19937_64(1));  // any order will do: std is enough
-  std::vector<std::uint64_t> next(lines * line);
-  for (std::size_t k = 0; k < lines; ++k) next[order[k] * line] = order[(k + 1) % lines] * line;
-  constexpr std::size_t loads = 20'000'000;
+  std::vector<std::uint64_t> next(lines * words_per_line);  // one cycle through every line
+  for (std::size_t k = 0; k < lines; ++k) next[order[k] * words_per_line] = order[(k + 1) % lines] * words_per_line;
+  constexpr std::size_t loads = 4'000'000;
   std::uint64_t at = 0;
-  const auto start = std::chrono::steady_clock::now();
-  for (std::size_t k = 0; k < loads; ++k) at = next[at];
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  end_of_chain = at;  // the chain's result is used, so the loads are not optimised away
+  const double start = cpu_seconds();  // CPU time, as the engine's figures
+  for (std::size_t k = 0; k < loads; ++k) {
+    at = next[at];
+    asm volatile("" : "+r"(at));  // keeps every load inside the timed loop
+  }
+  const double seconds = cpu_seconds() - start;
+  end_of_chain = at;
   return seconds / loads * 1e9;
 }
 
@@ -150,8 +154,8 @@ int bench(const Arguments& args) {
   print_row("measurement", "value", "note");
   std::printf("|%s|%s|%s|\n", std::string(60, '-').c_str(), std::string(20, '-').c_str(), std::string(36, '-').c_str());
 
-  // The smallest and largest systems, both queues and the growth policy are measured in alternation,
-  // several rounds, and each ratio taken within a round: at N = 1e5 the engine waits on memory, whose
+  // The smallest and largest systems, both queues, the growth policy and the memory latency are measured
+  // in alternating rounds, each ratio taken within its round: at N = 1e5 the engine waits on memory, whose
   // speed on a shared machine drifts by 2x over minutes.
   const std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{1000, 10000} : std::vector<std::size_t>{1000, 10000, 100000};
   const std::size_t rounds = quick ? 1 : 3;
@@ -161,12 +165,21 @@ int bench(const Arguments& args) {
   const Fluid& small = fluids.front();
   const Fluid& large = fluids.back();
   std::vector<double> small_rates, large_rates, heap_rates, growth_rates, size_ratios, queue_ratios, growth_ratios;
-  Timing small_timing, large_timing;
+  std::vector<double> cache_latencies, memory_latencies;
+  Timing small_timing, large_timing, heap, growth_off;
+  const std::vector<std::function<void()>> measurements = {
+      [&] { small_timing = time_nve<FixedSize, CalendarQueue>(small, per_particle, min_collisions, FixedSize{1.0}, shell); },
+      [&] { large_timing = time_nve<FixedSize, CalendarQueue>(large, per_particle, min_collisions, FixedSize{1.0}, shell); },
+      [&] { heap = time_nve<FixedSize, HeapQueue>(large, per_particle, min_collisions, FixedSize{1.0}, shell); },
+      [&] { growth_off = time_nve<LinearGrowth, CalendarQueue>(large, per_particle, min_collisions, LinearGrowth{1.0, 0.0}, shell); },
+      [&] {
+        cache_latencies.push_back(random_load_latency_ns(std::size_t{2} << 20));
+        memory_latencies.push_back(random_load_latency_ns(std::size_t{32} << 20));
+      }};
   for (std::size_t round = 0; round < rounds; ++round) {
-    small_timing = time_nve<FixedSize, CalendarQueue>(small, per_particle, min_collisions, FixedSize{1.0}, shell);
-    large_timing = time_nve<FixedSize, CalendarQueue>(large, per_particle, min_collisions, FixedSize{1.0}, shell);
-    const Timing heap = time_nve<FixedSize, HeapQueue>(large, per_particle, min_collisions, FixedSize{1.0}, shell);
-    const Timing growth_off = time_nve<LinearGrowth, CalendarQueue>(large, per_particle, min_collisions, LinearGrowth{1.0, 0.0}, shell);
+    // Forward, then backward: a steady drift then biases no ratio in one direction.
+    if (round % 2 == 0) for (const auto& measure : measurements) measure();
+    else for (auto measure = measurements.rbegin(); measure != measurements.rend(); ++measure) (*measure)();
     small_rates.push_back(small_timing.collisions_per_second);
     large_rates.push_back(large_timing.collisions_per_second);
     heap_rates.push_back(heap.collisions_per_second);
@@ -177,7 +190,7 @@ int bench(const Arguments& args) {
   }
   auto print_rate = [&](std::size_t n, const std::string& queue, const std::vector<double>& rates, double pressure) {
     const Spread s = spread_of(rates);
-    std::string note = range_note(s, rates.size(), "%.3g");
+    std::string note = range_note(s, "%.3g");
     if (pressure > 0) note = "p = " + format_number("%.3f", pressure) + " (Carnahan-Starling 13.000); " + note;
     print_row("NVE phi=0.5 N=" + std::to_string(n) + ", " + queue + ": collisions/s", format_number("%.3g", s.median), note);
   };
@@ -191,19 +204,20 @@ int bench(const Arguments& args) {
   print_rate(large.x.size(), "Boost.Heap queue", heap_rates, 0);
   const Spread queue = spread_of(queue_ratios);
   print_row("  calendar / heap at " + at_large, format_number("%.3f", queue.median),
-            range_note(queue, rounds, "%.2f") + "; target >= 1.3 at N=1e5");
+            range_note(queue, "%.2f") + "; target >= 1.3 at N=1e5");
   print_rate(large.x.size(), "growth compiled in, rate 0", growth_rates, 0);
   const Spread growth = spread_of(growth_ratios);
   print_row("  growth compiled out / compiled in at rate 0", format_number("%.3f", growth.median),
-            range_note(growth, rounds, "%.2f") + "; scenes without growth run the former");
+            range_note(growth, "%.2f") + "; scenes without growth run the former");
   print_row("  engine memory per particle (bytes)", format_number("%.0f", large_timing.bytes_per_particle), "target <= 200");
-  for (const std::size_t megabytes : {2, 32})
-    print_row("  random-load latency, " + std::to_string(megabytes) + " MB working set (ns)",
-              format_number("%.0f", random_load_latency_ns(megabytes << 20)),
-              megabytes == 2 ? "the N=1e3-1e4 regime (cache)" : "the N=1e5 regime (memory)");
+  const Spread cache = spread_of(cache_latencies), memory = spread_of(memory_latencies);
+  print_row("  random-load latency, 2 MB working set (ns)", format_number("%.0f", cache.median),
+            range_note(cache, "%.0f") + "; the N=1e3-1e4 regime (cache)");
+  print_row("  random-load latency, 32 MB working set (ns)", format_number("%.0f", memory.median),
+            range_note(memory, "%.0f") + "; the N=1e5 regime (memory)");
   const Spread size = spread_of(size_ratios);
   print_row("collisions/s at " + at_large + " / at N=" + std::to_string(small.x.size()), format_number("%.3f", size.median),
-            range_note(size, rounds, "%.2f") + "; O(1) per event: target >= 0.75");
+            range_note(size, "%.2f") + "; O(1) per event: target >= 0.75");
 
   // Jamming: the fast setting without finish, and both finishes, at the sizes that fit.
   // gamma = 0.03 without finish is the reference codes' fast setting (phi_J ~ 0.637, hypostatic
