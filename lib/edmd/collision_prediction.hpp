@@ -16,8 +16,8 @@ namespace hardpack {
 inline constexpr double never = std::numeric_limits<double>::infinity();
 
 // `horizon` (a time from now, >= 0) is the earliest event already known for the particle: a pair that
-// cannot meet before it returns never without a square root. With A >= 0 and C > 0, sqrt(D) <= |B|, so the root
-// is at least C / (-2B) (Smallenburg's EDMD code uses the same bound).
+// cannot meet before it returns never without a square root. With A >= 0 and C > 0, sqrt(D) <= |B|,
+// so the root is at least C / (-2B) (Smallenburg's EDMD code uses the same bound).
 template <int Dim>
 inline double predict_collision(const Vec<Dim>& dx, const Vec<Dim>& dv, double sigma, double sigma_rate,
                                 double horizon = never) {
