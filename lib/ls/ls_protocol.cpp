@@ -23,6 +23,9 @@ namespace {
 // Windows during the start phase: one collision per particle between rescalings.
 constexpr double start_window_collisions = 1.0;
 
+// NVE windows (growth off): re-base time every this many collisions per particle.
+constexpr double nve_window_collisions = 20.0;
+
 // The neighbour-list shell for the next checkpoint window: the scene's, until the pressure says the
 // cages are narrower. A particle at reduced pressure p rattles over ~d/p of a diameter, so a shell of
 // 5/p (at least 0.02) still leaves it many collisions per rebuild, and lists that hold only the
@@ -31,8 +34,6 @@ constexpr double start_window_collisions = 1.0;
 double neighbour_shell(double scene_shell, double reduced_pressure) {
   return reduced_pressure > 0 ? std::min(scene_shell, std::max(0.02, 5.0 / reduced_pressure)) : scene_shell;
 }
-// NVE windows (growth off): re-base time every this many collisions per particle.
-constexpr double nve_window_collisions = 20.0;
 
 template <int Dim, class Queue>
 class LsRun {
