@@ -1,5 +1,8 @@
 # One executable per test file, so that one subsystem's test cannot break another's build. A file
 # named test_<subsystem>_*.cpp links that subsystem's library (and what it depends on), otherwise all.
+# Labels: every test is `full`; all but the slow ones below are also `quick` (ctest -L quick: about
+# a minute on this project's 2-core machine). A test that takes more than ~10 s goes on this list.
+set(HARDPACK_SLOW_TESTS test_certify_ls_packings test_cli_bench_accuracy test_ls_protocol)
 find_package(doctest REQUIRED)
 file(GLOB HARDPACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${HARDPACK_TEST_SOURCES})
@@ -17,7 +20,10 @@ foreach(source ${HARDPACK_TEST_SOURCES})
     HARDPACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HARDPACK_CLI="$<TARGET_FILE:hardpack-cli>"
     HARDPACK_MPIEXEC="$<$<BOOL:${MPI_CXX_FOUND}>:${MPIEXEC_EXECUTABLE}>")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 1500)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 1500 LABELS full)
+  if(NOT name IN_LIST HARDPACK_SLOW_TESTS)
+    set_tests_properties(${name} PROPERTIES LABELS "quick;full")
+  endif()
 endforeach()
 
 # Voro++ (Debian voro++-dev) is the independent reference for the radical Voronoi tests.
