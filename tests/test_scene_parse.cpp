@@ -335,7 +335,7 @@ TEST_CASE("the scenes in data/scenes load, and default.json is the default job")
   CHECK(disks.distribution.kind == hardpack::SizeDistribution::Kind::bidisperse);
   CHECK(disks.distribution.ratio == 1.4);
   CHECK(disks.distribution.fraction_small == 0.5);
-  CHECK(load("uniform-3d.json").distribution.width == 3);
+  CHECK(load("uniform-3d-w3.json").distribution.width == 3);
   const Scene nve = load("nve-3d.json");
   CHECK(nve.ls.growth_rate == 0);
   CHECK(nve.ls.initial_packing_fraction == 0.4);

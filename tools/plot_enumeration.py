@@ -64,6 +64,13 @@ def colour_scale(classes):
 
 
 def add_colour_bar(figure, axes, levels, cmap, norm):
+    """A colour bar of N_c^iso - N_c; with a single level, a line in the title instead (a bar of one
+    colour says nothing)."""
+    if len(levels) == 1:
+        names = {0: "isostatic"}
+        note = "every jammed class " + names.get(levels[0], f"has $N_c^{{iso}} - N_c$ = {levels[0]:+d}")
+        axes.set_title(axes.get_title() + "\n" + note, fontsize=10)
+        return
     mappable = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
     bar = figure.colorbar(mappable, ax=axes, ticks=range(len(levels)), pad=0.02, aspect=30)
     names = {0: "0 isostatic"}
@@ -103,7 +110,8 @@ def plot_frequency_rank(document, classes, path):
     if unjammed:
         axes.scatter([c["rank"] for c in unjammed], [c["frequency"] for c in unjammed], marker="x", color=UNJAMMED,
                      s=28, zorder=2, label="unjammed (all rattlers)")
-        axes.legend(loc="upper right", fontsize=8)
+        # Outside the axes, so that it never covers a point.
+        axes.legend(loc="upper left", bbox_to_anchor=(0.0, -0.14), fontsize=8, frameon=False)
     one_trial = 1 / document["trials_run"]
     axes.axhline(one_trial, color="grey", ls="--", lw=0.8)
     axes.annotate("one trial", (1, one_trial), xytext=(2, 3), textcoords="offset points", fontsize=8, color="grey")
@@ -142,8 +150,9 @@ def plot_q2_phi(document, classes, path):
     if unjammed:
         trials = sum(c["count"] for c in unjammed)
         handles.append(Line2D([], [], ls="", label=f"not shown: {len(unjammed)} unjammed\nclasses, {trials} trials"))
-    axes.legend(handles=handles, title="frequency", loc="best", fontsize=8, title_fontsize=8, labelspacing=1.2,
-                borderpad=0.8)
+    # Below the axes, so that the large markers of the key never cover a packing.
+    axes.legend(handles=handles, title="frequency", loc="upper center", bbox_to_anchor=(0.5, -0.14),
+                ncol=len(handles), fontsize=8, title_fontsize=8, borderpad=0.8, frameon=False)
     axes.set_xlabel(r"packing fraction $\phi$")
     axes.set_ylabel(r"$q_2$ of the backbone distance matrix")
     axes.set_title(subtitle(document), fontsize=10)

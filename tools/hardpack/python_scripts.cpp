@@ -26,7 +26,7 @@ fs::path find_python_script(const std::string& name, const char* environment_var
     candidates.push_back(executable.parent_path() / name);
     candidates.push_back(executable.parent_path() / "../share/hardpack" / name);
   }
-  candidates.push_back(fs::path(__FILE__).parent_path().parent_path() / name);
+  candidates.push_back(fs::path(HARDPACK_TOOLS_DIR) / name);
   std::string tried;
   for (const fs::path& candidate : candidates) {
     if (fs::is_regular_file(candidate)) return candidate;

@@ -90,18 +90,28 @@ double tolerance_of(const json& document, double fallback) {
   return tolerance != metrics->end() && tolerance->is_number() ? tolerance->get<double>() : fallback;
 }
 
+// A frequency as a percentage to one decimal; a rare class that would print as 0.0 % reads "< 0.1 %".
+std::string percentage(double frequency) {
+  char text[32];
+  if (frequency > 0 && frequency < 0.0005) return "< 0.1 %";
+  std::snprintf(text, sizeof text, "%.1f %%", 100 * frequency);
+  return text;
+}
+
 // The panels of an enumeration result: its most frequent distinct packings.
 json enumeration_panels(const json& document, const RenderOptions& o) {
   std::vector<json> classes = document.at("classes").get<std::vector<json>>();
   std::stable_sort(classes.begin(), classes.end(),
                    [](const json& a, const json& b) { return a.at("count").get<std::size_t>() > b.at("count").get<std::size_t>(); });
   if (classes.size() > o.max_panels) classes.resize(o.max_panels);
+  // The most frequent ones, drawn in the result file's order, so that class numbers read as there.
+  std::ranges::sort(classes, {}, [](const json& c) { return c.at("index").get<std::size_t>(); });
   json panels = json::array();
   for (const json& c : classes) {
     const json& representative = c.at("representative");
     char title[160];
-    std::snprintf(title, sizeof title, "class %zu: %zu trials (%.1f %%), %s", c.at("index").get<std::size_t>(),
-                  c.at("count").get<std::size_t>(), 100 * c.at("frequency").get<double>(),
+    std::snprintf(title, sizeof title, "class %zu: %zu trials (%s), %s", c.at("index").get<std::size_t>(),
+                  c.at("count").get<std::size_t>(), percentage(c.at("frequency").get<double>()).c_str(),
                   c.at("stability").get<std::string>().c_str());
     panels.push_back(panel_of(packing_from_json(representative), tolerance_of(representative, o.contact_tolerance), title));
   }
