@@ -13,6 +13,7 @@
 #include "analysis/bond_order.hpp"
 #include "analysis/contact_network.hpp"
 #include "core/geometry.hpp"
+#include "support/jittered_crystal.hpp"
 #include "core/random.hpp"
 #include "support/lattices.hpp"
 
@@ -107,9 +108,11 @@ TEST_CASE("perfect lattices give Steinhardt's values with k nearest neighbours")
     CHECK(std::abs(order.global_w[1] - -0.013161) < 1e-6);
     CHECK(order.fcc_fraction == 1.0);
     CHECK(order.hcp_fraction == 0.0);
+    CHECK(order.fcc_fraction_joint == 1.0);
+    CHECK(order.hcp_fraction_joint == 0.0);
     CHECK(std::abs(order.w6_half_point - -0.013161) < 1e-6);
     // Cubic symmetry: q_2 vanishes, and w_2 is undefined.
-    const BondOrder second = compute_bond_order(p, nearest_neighbours(p, 12), {.degrees = {2}});
+    const BondOrder second = compute_bond_order(p, nearest_neighbours(p, 12), {.degrees = {2}, .windows = {}});
     CHECK(second.local_q(2)[0] < 1e-12);
     CHECK(std::isnan(second.local_w(2)[0]));
   }
@@ -123,6 +126,8 @@ TEST_CASE("perfect lattices give Steinhardt's values with k nearest neighbours")
     }
     CHECK(order.hcp_fraction == 1.0);
     CHECK(order.fcc_fraction == 0.0);
+    CHECK(order.hcp_fraction_joint == 1.0);
+    CHECK(order.fcc_fraction_joint == 0.0);
   }
   SUBCASE("bcc, 8 and 14 neighbours") {
     const Packing p = body_centred_cubic(4);
@@ -234,6 +239,16 @@ TEST_CASE("contacts, nearest neighbours and weights agree where they must") {
   CHECK(std::abs(order.local_q(4)[3] - 0.509175) < 1e-6);
   CHECK(std::abs(order.local_q(6)[3] - 0.628539) < 1e-6);
   CHECK(std::abs(order.global_q[1] - 0.628539) < 1e-6);
+}
+
+TEST_CASE("the joint q4-q6-w4 criterion keeps a jittered crystal fcc-like and no particle of it hcp-like") {
+  // Every coordinate moved by up to 0.8 % of the neighbour distance: the local order of a crystal
+  // near contact, which the classification must still read as fcc.
+  const Packing p = hardpack::testing::jittered_crystal(3, 7);
+  const BondOrder order = compute_bond_order(p, nearest_neighbours(p, 12));
+  CHECK(order.fcc_fraction_joint >= 0.95);
+  CHECK(order.fcc_fraction_joint <= order.fcc_fraction);
+  CHECK(order.hcp_fraction_joint == 0.0);
 }
 
 TEST_CASE("a particle without neighbours has NaN local values") {

@@ -443,5 +443,42 @@ TEST_CASE("bad input: exit 2 naming the problem; overlaps and small N warn and s
   CHECK(!small.contains("radial"));
   CHECK(small["skipped"]["radial"].get<std::string>().find("half the shortest box length is 1.000000 contact distances") !=
         std::string::npos);
-  CHECK(small["warnings"].size() == 3);
+  CHECK(small["warnings"].size() == 4);
+  CHECK(small["warnings"].dump().find("fcc-like and hcp-like fractions on contact neighbours") != std::string::npos);
+}
+
+TEST_CASE("crystal detection: the joint q4-q6-w4 criterion does not find hcp in a jammed amorphous packing") {
+  const TemporaryDirectory dir("hardpack-analyze-test");
+  const fs::path scene = dir / "scene.json";
+  std::ofstream(scene) << R"({"dimension": 3, "particles": {"count": 1000},
+    "protocol": {"type": "ls", "growth_rate": 0.03, "stop": {"reduced_pressure": 1e6}, "finish": "none"}, "seed": 3})";
+  const fs::path packing = dir / "packing.json";
+  REQUIRE(run_cli(dir, {"generate", scene.string(), "-o", packing.string(), "--quiet"}).status == 0);
+  const json order = analyze(dir, packing, {"--only", "order"})["order"]["nearest"];
+  // Rapidly compressed (gamma = 0.03): amorphous, Q6 of a glass. The q6 window alone counts a few per
+  // cent of its particles hcp-like (their q6 lies near 0.48 by chance); with q4 and w4 as well, a
+  // particle must look like hcp in three invariants at once.
+  CHECK(order["Q6_global"].get<double>() < 0.1);
+  const double q6_only = order["hcp_fraction"], joint = order["hcp_fraction_joint"];
+  CAPTURE(q6_only);
+  CAPTURE(joint);
+  CHECK(q6_only > 0.02);
+  CHECK(joint < q6_only / 3);
+  CHECK(order["fcc_fraction_joint"].get<double>() <= order["fcc_fraction"].get<double>());
+  // The w6 CDF rises from above 0 to 1 over the range of the local w6.
+  const std::vector<double> cdf = order["w6_cdf"]["cdf"];
+  CHECK(std::is_sorted(cdf.begin(), cdf.end()));
+  CHECK(cdf.front() > 0);
+  CHECK(cdf.back() == 1.0);
+  // The windows are options; a window outside [0, 1] is bad input.
+  const json narrow = analyze(dir, packing, {"--only", "order", "--q6-window", "0.001", "--q4-window", "0.005"})["order"]["nearest"];
+  CHECK(narrow["hcp_fraction"].get<double>() < q6_only);
+  CHECK(narrow["classification"]["q6_tolerance"].get<double>() == 0.001);
+  const Outcome wide = run_cli(dir, {"analyze", packing.string(), "--q6-window", "2"});
+  CHECK(wide.status == 2);
+  CHECK(wide.errors.find("--q6-window") != std::string::npos);
+  // An angle tolerance below what the contact gaps alone can change counts round-off as relaxed.
+  const Outcome zero = run_cli(dir, {"analyze", packing.string(), "--only", "triclinic", "--triclinic-tolerance", "0"});
+  CHECK(zero.status == 2);
+  CHECK(zero.errors.find("--triclinic-tolerance: must be at least") != std::string::npos);
 }

@@ -105,6 +105,17 @@ double fraction_within(const std::vector<double>& values, double centre, double 
   return static_cast<double>(inside) / values.size();
 }
 
+// The fraction of particles with q6 and q4 within the windows about the given centres and w4 of the
+// given sign (CrystalWindows' joint criterion).
+double fraction_within_all(const std::vector<double>& q4, const std::vector<double>& w4, const std::vector<double>& q6,
+                           double q4_centre, double q6_centre, double w4_sign, const CrystalWindows& windows) {
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < q6.size(); ++i)
+    inside += std::abs(q6[i] - q6_centre) <= windows.q6_tolerance && std::abs(q4[i] - q4_centre) <= windows.q4_tolerance &&
+              w4[i] * w4_sign > 0;
+  return static_cast<double>(inside) / q6.size();
+}
+
 }  // namespace
 
 WeightedNeighbourList contact_neighbours(const ContactNetwork& network) {
@@ -253,13 +264,21 @@ BondOrder compute_bond_order(const Packing& packing, const WeightedNeighbourList
   }
 
   const auto six = std::find(options.degrees.begin(), options.degrees.end(), 6);
-  if (six == options.degrees.end()) {
-    result.fcc_fraction = result.hcp_fraction = result.w6_half_point = nan;
-  } else {
-    const std::size_t k = six - options.degrees.begin();
-    result.fcc_fraction = fraction_within(result.q[k], options.fcc_q6, options.q6_tolerance);
-    result.hcp_fraction = fraction_within(result.q[k], options.hcp_q6, options.q6_tolerance);
-    result.w6_half_point = half_point(result.w[k]);
+  const auto four = std::find(options.degrees.begin(), options.degrees.end(), 4);
+  result.fcc_fraction = result.hcp_fraction = result.w6_half_point = nan;
+  result.fcc_fraction_joint = result.hcp_fraction_joint = nan;
+  if (six != options.degrees.end()) {
+    const std::vector<double>& q6 = result.q[six - options.degrees.begin()];
+    const CrystalWindows& windows = options.windows;
+    result.fcc_fraction = fraction_within(q6, windows.fcc_q6, windows.q6_tolerance);
+    result.hcp_fraction = fraction_within(q6, windows.hcp_q6, windows.q6_tolerance);
+    result.w6_half_point = half_point(result.w[six - options.degrees.begin()]);
+    if (four != options.degrees.end()) {
+      const std::vector<double>& q4 = result.q[four - options.degrees.begin()];
+      const std::vector<double>& w4 = result.w[four - options.degrees.begin()];
+      result.fcc_fraction_joint = fraction_within_all(q4, w4, q6, windows.fcc_q4, windows.fcc_q6, -1, windows);
+      result.hcp_fraction_joint = fraction_within_all(q4, w4, q6, windows.hcp_q4, windows.hcp_q6, +1, windows);
+    }
   }
   return result;
 }

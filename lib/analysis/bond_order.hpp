@@ -22,10 +22,19 @@ WeightedNeighbourList nearest_neighbours(const Packing& packing, int k = 12);
 // (accurate to round-off for j up to a few tens). Zero when the selection rules fail.
 double wigner_3j(int j1, int j2, int j3, int m1, int m2, int m3);
 
+// Windows about the perfect lattices' local order that classify a particle as fcc-like or hcp-like.
+struct CrystalWindows {
+  // q6 windows (Hanifpour et al. 2015: q6 = 0.57 +- 0.01 and 0.48 +- 0.01 over the 12 nearest neighbours).
+  double fcc_q6 = 0.57, hcp_q6 = 0.48, q6_tolerance = 0.01;
+  // The joint criterion adds a q4 window about the perfect lattices' q4 (12 nearest neighbours) and
+  // the sign of their w4 (fcc -0.159317, hcp +0.134097): amorphous particles often have q6 near 0.48
+  // (5.4 % of a jammed LS packing over 12 neighbours), but rarely q4 and w4 like hcp as well (1.1 %).
+  double fcc_q4 = 0.190941, hcp_q4 = 0.097222, q4_tolerance = 0.02;
+};
+
 struct BondOrderOptions {
   std::vector<int> degrees{4, 6};  // the l values, each in [0, 12]
-  // Local q6 windows of the perfect lattices' values (Lechner & Dellago style classification).
-  double fcc_q6 = 0.57, hcp_q6 = 0.48, q6_tolerance = 0.01;
+  CrystalWindows windows;
 };
 
 // With q_lm(i) = sum_j w_ij Y_lm(n_ij) / sum_j w_ij:
@@ -38,10 +47,13 @@ struct BondOrder {
   std::vector<int> degrees;
   std::vector<std::vector<double>> q, w;  // [degree][particle]; NaN for a particle without neighbours
   std::vector<double> global_q, global_w;  // [degree]
-  // Fractions of all particles whose local q6 lies within q6_tolerance of fcc_q6 / hcp_q6, and the
+  // Fractions of all particles whose local q6 lies within the windows' q6_tolerance of fcc_q6 / hcp_q6, and the
   // value of w6 where the cumulative distribution of the defined local w6 first reaches 1/2. NaN when
   // 6 is not among the degrees.
   double fcc_fraction, hcp_fraction, w6_half_point;
+  // The joint criterion: q6 within q6_tolerance of fcc_q6 / hcp_q6, q4 within q4_tolerance of
+  // fcc_q4 / hcp_q4, and w4 < 0 (fcc) / w4 > 0 (hcp). NaN when 4 or 6 is not among the degrees.
+  double fcc_fraction_joint, hcp_fraction_joint;
 
   // The local values of degree l; throws std::invalid_argument when l was not computed.
   const std::vector<double>& local_q(int l) const;

@@ -39,6 +39,12 @@
 
 namespace hardpack {
 
+// The smallest angle tolerance that contact gaps up to contact_tolerance (relative) cannot exceed on
+// their own: when the three sides of an equilateral cell change by relative tau, its angle changes by
+// at most 4 tau / sqrt(3) = 2.31 tau; 4 tau leaves room for unequal radii. A tolerance below this
+// counts round-off and contact gaps as relaxed angles.
+inline double smallest_angle_tolerance(double contact_tolerance) { return 4 * contact_tolerance; }
+
 struct TriclinicCellOptions {
   enum class Corners { all, contacts };
   Corners corners = Corners::all;

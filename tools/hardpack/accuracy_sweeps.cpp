@@ -170,7 +170,7 @@ SweepTable sweep_growth_rate(const AccuracySettings& options, LsRunCache& cache)
             {"xlabel", "CPU seconds per run"}, {"ylabel", "missing isostatic contacts (fraction)"}};
   for (std::size_t k = 0; k < settings.size(); ++k) {
     std::vector<BondOrder> orders;
-    for (const LsRun& r : runs[k]) orders.push_back(compute_bond_order(r.packing, nearest_neighbours(r.packing, 12), {.degrees = {6}}));
+    for (const LsRun& r : runs[k]) orders.push_back(compute_bond_order(r.packing, nearest_neighbours(r.packing, 12), {.degrees = {6}, .windows = {}}));
     json row = ls_row(settings[k], runs[k]);
     row["series"] = "N = " + std::to_string(settings[k].n);
     row["global_q6"] = statistic_over(orders, [](const BondOrder& b) { return b.global_q[0]; });

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/bond_order.hpp"
 #include "analysis/contact_network.hpp"
 #include "core/packing.hpp"
 #include "voronoi/radical_voronoi.hpp"
@@ -24,6 +25,7 @@ struct AnalyzeOptions {
   double gap_tolerance = 0;       // 0: the packing file's contact tolerance, else the default
   int nearest = 0;                // k of the k-nearest-neighbour bond order; 0: 12 in 3D, 6 in 2D
   std::vector<int> degrees{4, 6};
+  CrystalWindows crystal_windows;  // fcc-like and hcp-like classification of the local q4, q6
   std::size_t size_classes = 10;
   double rdf_range = 5;           // g(r) up to this many contact distances (capped at half the box)
   std::size_t rdf_bins = 500;
@@ -70,7 +72,8 @@ struct Table {
 struct SectionReport {
   nlohmann::json summary = nlohmann::json::object();
   std::vector<Table> tables;
-  std::vector<std::string> skipped;  // "what: why" for each part left out
+  std::vector<std::string> skipped;   // "what: why" for each part left out
+  std::vector<std::string> warnings;  // results to read with care, and why
 };
 
 // Thrown by a section that cannot run at all on this packing (too few particles, wrong dimension).

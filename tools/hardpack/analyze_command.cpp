@@ -14,8 +14,10 @@
 #include "commands.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
+#include "number_format.hpp"
 #include "scene/scene.hpp"
 #include "voronoi/radical_voronoi.hpp"
+#include "voronoi/triclinic_cells.hpp"
 
 namespace hardpack::cli {
 
@@ -61,6 +63,13 @@ double number_option(const std::string& text, const char* option) {
   throw ValidationError(std::string(option) + ": must be a number, got '" + text + "'");
 }
 
+// A q4 or q6 value or window: a number in [0, 1].
+double window_option(const std::string& text, const char* option) {
+  const double value = number_option(text, option);
+  if (!(value >= 0 && value <= 1)) throw ValidationError(std::string(option) + ": must lie in [0, 1], got '" + text + "'");
+  return value;
+}
+
 long integer_option(const std::string& text, const char* option, long lowest, long highest) {
   const double value = number_option(text, option);
   if (value != static_cast<long>(value) || value < lowest || value > highest)
@@ -89,7 +98,11 @@ AnalyzeOptions parse(const Arguments& args) {
       for (const std::string& l : split_list(value("--degrees")))
         o.degrees.push_back(static_cast<int>(integer_option(l, "--degrees", 2, 12)));
       if (o.degrees.empty()) throw ValidationError("--degrees: needs at least one l in [2, 12]");
-    } else if (a == "--size-classes") o.size_classes = integer_option(value("--size-classes"), "--size-classes", 1, 10000);
+    } else if (a == "--fcc-q6") o.crystal_windows.fcc_q6 = window_option(value("--fcc-q6"), "--fcc-q6");
+    else if (a == "--hcp-q6") o.crystal_windows.hcp_q6 = window_option(value("--hcp-q6"), "--hcp-q6");
+    else if (a == "--q6-window") o.crystal_windows.q6_tolerance = window_option(value("--q6-window"), "--q6-window");
+    else if (a == "--q4-window") o.crystal_windows.q4_tolerance = window_option(value("--q4-window"), "--q4-window");
+    else if (a == "--size-classes") o.size_classes = integer_option(value("--size-classes"), "--size-classes", 1, 10000);
     else if (a == "--rdf-range") {
       o.rdf_range = number_option(value("--rdf-range"), "--rdf-range");
       if (!(o.rdf_range > 1)) throw ValidationError("--rdf-range: must be > 1 (in contact distances)");
@@ -200,6 +213,12 @@ int analyze(const Arguments& args) {
   timings["read"] = seconds_since(clock);
 
   const auto [tolerance, tolerance_source] = contact_tolerance(options, document);
+  if (packing.dimension == 3 && selected(options, "triclinic") &&
+      options.triclinic_tolerance < smallest_angle_tolerance(tolerance))
+    throw ValidationError("--triclinic-tolerance: must be at least " + format_number("%.3g", smallest_angle_tolerance(tolerance)) +
+                          " rad (4 x the contact tolerance " + format_number("%.3g", tolerance) +
+                          "), the angle change that contact gaps alone can make; got " +
+                          format_number("%.3g", options.triclinic_tolerance));
   clock = std::chrono::steady_clock::now();
   json overlaps;
   if (const auto text = overlap_warning(packing, tolerance, overlaps)) warn(*text);
@@ -242,6 +261,7 @@ int analyze(const Arguments& args) {
     try {
       SectionReport report = section.analyze(input);
       for (const std::string& part : report.skipped) warn(std::string(section.name) + ": skipped " + part);
+      for (const std::string& text : report.warnings) warn(std::string(section.name) + ": " + text);
       if (!report.skipped.empty()) report.summary["skipped"] = report.skipped;
       for (Table& table : report.tables) {
         if (options.per_particle && table.per_particle)

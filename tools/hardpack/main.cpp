@@ -37,7 +37,8 @@ commands:
                        draw a packing (2D disks with contacts and rattlers; 3D projection and slice) or
                        an enumeration result's distinct packings as a contact sheet (needs python3-matplotlib)
   analyze PACKING.json [-o ANALYSIS.json] [--csv DIR] [--plots DIR] [--only contacts,fabric,radial,order,voronoi,triclinic,eos,certify]
-                       [--per-particle] [--gap-tolerance X] [--nearest K] [--degrees 4,6] [--size-classes K]
+                       [--per-particle] [--gap-tolerance X] [--nearest K] [--degrees 4,6] [--fcc-q6 Q] [--hcp-q6 Q]
+                       [--q6-window X] [--q4-window X] [--size-classes K]
                        [--rdf-range X] [--rdf-bins B] [--k-gamma-minimum cell|sample|W] [--free-volume-directions M]
                        [--free-volume-seed S] [--triclinic-corners all|contacts] [--triclinic-tolerance RAD] [--quiet]
                        structure of a packing: contacts and rattlers, P(z), C(r), fabric, g(r) and Z(r), bond order
