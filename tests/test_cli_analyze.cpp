@@ -393,13 +393,13 @@ TEST_CASE("bad input: exit 2 naming the problem; overlaps and small N warn and s
       "box": {"lengths": [4, 4], "periodic": [true, true]})";
   const std::vector<Bad> cases = {
       {"a scene, not a packing", write_text("scene.json", R"({"dimension": 3, "particles": {"count": 10}})"), "format"},
-      {"not JSON", write_text("text.json", "x y z d\n1 2 3 4\n"), "not a JSON file"},
+      {"not JSON", write_text("text.json", "x y z d\n1 2 3 4\n"), "invalid JSON"},
       {"NaN", write_text("nan.json", "{" + box + R"(, "particles": {"positions": [[NaN, 1]], "radii": [0.5]}})"),
-       "not a JSON file"},
+       "NaN and Infinity are not JSON numbers"},
       {"outside the box",
        write_text("outside.json", "{" + box + R"(, "particles": {"positions": [[1, 4.5]], "radii": [0.5]}})"),
        "particles.positions[0][1]"},
-      {"missing file", (dir / "absent.json").string(), "cannot open"},
+      {"missing file", (dir / "absent.json").string(), "cannot be read: No such file or directory"},
   };
   for (const Bad& bad : cases) {
     CAPTURE(bad.name);

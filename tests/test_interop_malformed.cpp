@@ -178,6 +178,7 @@ TEST_CASE("hardpack convert: overlaps and particles outside the box are reported
 
   CHECK(convert(outside, "--to lammps-dumpp") == 2);
   CHECK(read_text(errors).find("unknown format 'lammps-dumpp'") != std::string::npos);
-  CHECK(convert(dir / "missing.xyz", "") == 1);
-  CHECK(read_text(errors).find("missing.xyz: cannot open") != std::string::npos);
+  // A missing input is bad input, as for every command.
+  CHECK(convert(dir / "missing.xyz", "") == 2);
+  CHECK(read_text(errors).find("missing.xyz: cannot be read: No such file or directory") != std::string::npos);
 }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/input_file.hpp"
 #include "scene/scene.hpp"
 
 namespace hardpack {
@@ -48,9 +49,7 @@ void fail_at_line(const std::string& path, std::size_t line, const std::string& 
   throw ValidationError(path + ":" + std::to_string(line) + ": " + what);
 }
 
-TextLines::TextLines(const std::string& path) : path_(path), in_(path, std::ios::binary) {
-  if (!in_) throw std::runtime_error(path + ": cannot open for reading");
-}
+TextLines::TextLines(const std::string& path) : path_(path), in_(open_input_file(path)) {}
 
 bool TextLines::next() {
   if (!std::getline(in_, line_)) return false;

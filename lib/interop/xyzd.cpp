@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "analysis/pair_search.hpp"
+#include "core/input_file.hpp"
 #include "interop/text_lines.hpp"
 #include "scene/scene.hpp"
 
@@ -47,7 +48,10 @@ std::map<std::string, KeyedLine> keyed_lines(const std::string& path) {
     if (colon == std::string::npos) continue;
     const auto key_words = split_fields(std::string_view(lines.line()).substr(0, colon));
     std::string key;
-    for (std::string_view w : key_words) key += (key.empty() ? "" : " ") + std::string(w);
+    for (std::string_view w : key_words) {
+      if (!key.empty()) key += ' ';
+      key += w;
+    }
     KeyedLine& entry = keyed[key];
     entry.line = lines.number();
     entry.text = lines.line().substr(colon + 1);
@@ -148,8 +152,7 @@ XyzdFiles xyzd_files(const Packing& packing) {
 }
 
 ImportedPacking read_xyzd(const std::string& path, const ReadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open for reading");
+  std::ifstream in = open_input_file(path);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (bytes.empty() || bytes.size() % record_bytes != 0)
     throw ValidationError(path + ": " + std::to_string(bytes.size()) +

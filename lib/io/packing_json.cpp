@@ -1,7 +1,6 @@
 #include "io/packing_json.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <optional>
 #include <stdexcept>
 
@@ -177,31 +176,17 @@ Packing packing_from_json(const json& document) {
   return packing;
 }
 
-json load_json(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ValidationError(path + ": cannot open");
+PackingDocument load_packing_document(const std::string& path) {
+  PackingDocument loaded{load_json(path), {}};
   try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw ValidationError(path + ": not a JSON file (NaN and Infinity are not JSON numbers): " + e.what());
-  }
-}
-
-Packing load_packing(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open for reading");
-  json document;
-  try {
-    document = json::parse(in);
-  } catch (const json::exception& e) {
-    throw ValidationError(path + ": not valid JSON: " + e.what());
-  }
-  try {
-    return packing_from_json(document);
+    loaded.packing = packing_from_json(loaded.document);
   } catch (const ValidationError& e) {
     throw ValidationError(path + ": " + e.what());
   }
+  return loaded;
 }
+
+Packing load_packing(const std::string& path) { return load_packing_document(path).packing; }
 
 void save_json(const std::string& path, const json& document) {
   std::string text;

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_file.hpp"  // load_json, which every reader of JSON files uses
 #include "core/packing.hpp"
 
 namespace hardpack {
@@ -16,10 +17,15 @@ nlohmann::json packing_to_json(const Packing& packing);
 // dimension other than 2 or 3, box lengths <= 0, N = 0, radii <= 0, non-finite numbers and positions
 // outside [0, L) are rejected with a ValidationError naming the field.
 Packing packing_from_json(const nlohmann::json& document);
-Packing load_packing(const std::string& path);
 
-// Reads a JSON document; a missing file or text that is not JSON is a ValidationError naming the file.
-nlohmann::json load_json(const std::string& path);
+// A packing file as read (load_json): its whole document, with the members callers added (metrics,
+// scene), and the packing validated from it. Every error names the file.
+struct PackingDocument {
+  nlohmann::json document;
+  Packing packing;
+};
+PackingDocument load_packing_document(const std::string& path);
+Packing load_packing(const std::string& path);
 
 // Serialises with enough digits to round-trip every double and writes atomically.
 void save_json(const std::string& path, const nlohmann::json& document);

@@ -1,13 +1,9 @@
 #include "scene/scene.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <functional>
 #include <initializer_list>
-#include <ios>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -18,6 +14,7 @@
 #include <boost/random/uniform_real_distribution.hpp>
 
 #include "core/geometry.hpp"
+#include "core/json_file.hpp"
 #include "core/random.hpp"
 
 namespace hardpack {
@@ -384,6 +381,9 @@ Scene parse_scene(const json& document) {
   const ObjectReader particles = root.object("particles");
   particles.allow_only({"count", "distribution"});
   scene.count = read_integer(particles.required("count"), particles.path_of("count"), 2);
+  if (scene.count > max_particle_count)
+    fail(particles.path_of("count"), "must be at most " + std::to_string(max_particle_count) +
+                                         " (the event engine indexes particles with 32-bit integers)", particles.required("count"));
   if (particles.find("distribution"))
     scene.distribution = read_distribution(particles.object("distribution"), scene.count);
 
@@ -395,18 +395,7 @@ Scene parse_scene(const json& document) {
 }
 
 Scene load_scene(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw ValidationError(path + ": cannot be read: " + std::strerror(errno));
-  json document;
-  try {
-    document = json::parse(file);
-  } catch (const json::parse_error& error) {
-    throw ValidationError(path + ": invalid JSON at byte " + std::to_string(error.byte) + ": " + error.what());
-  } catch (const json::exception& error) {
-    throw ValidationError(path + ": invalid JSON: " + error.what());
-  } catch (const std::ios_base::failure& error) {  // e.g. a directory
-    throw ValidationError(path + ": cannot be read: " + error.what());
-  }
+  const json document = load_json(path);
   try {
     return parse_scene(document);
   } catch (const ValidationError& error) {

@@ -4,19 +4,14 @@
 // that diameter / sqrt(kT/m); every particle has mass m = 1 and the thermostat keeps kT = 1.
 #include <cstdint>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-namespace hardpack {
+#include "core/validation_error.hpp"
 
-// A scene or packing that fails validation. what() is "key.path: must be ..., got ...".
-class ValidationError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace hardpack {
 
 struct SizeDistribution {
   enum class Kind { monodisperse, bidisperse, uniform, list };
@@ -69,6 +64,10 @@ struct EngineOptions {
   QueueKind queue = QueueKind::calendar;
   double shell = 0.2;  // neighbour-list shell thickness, in initial mean diameters
 };
+
+// The most particles a scene may have: the event engine's particle indices are 32-bit, with the
+// largest value reserved for "none".
+inline constexpr std::uint64_t max_particle_count = 4294967295;
 
 struct Scene {
   int dimension = 3;

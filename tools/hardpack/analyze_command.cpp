@@ -11,7 +11,9 @@
 #include "analysis/contact_network.hpp"
 #include "analysis_output.hpp"
 #include "analysis_report.hpp"
+#include "backbone_text.hpp"
 #include "commands.hpp"
+#include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
 #include "scene/scene.hpp"
@@ -180,6 +182,7 @@ const VoronoiResult& tessellation(const AnalysisInput& input) {
 
 int analyze(const Arguments& args) {
   const AnalyzeOptions options = parse(args);
+  const OutputClaim claim({options.input_path}, {options.output_path}, {options.csv_dir, options.plots_dir});
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();
   std::vector<std::string> warnings;
@@ -268,8 +271,8 @@ int analyze(const Arguments& args) {
   if (!options.csv_dir.empty()) write_csv_tables(options.csv_dir, tables);
   if (!options.plots_dir.empty()) run_plot_script(analysis, options.plots_dir);
   if (!options.quiet)
-    std::fprintf(stderr, "N %zu  phi %.6f  C* %.4f  rattlers %zu  %zu sections run, %zu skipped  %.2f s\n",
-                 packing.size(), packing.packing_fraction(), network.backbone_coordination, network.rattlers,
+    std::fprintf(stderr, "N %zu  phi %.6f  %s  rattlers %zu  %zu sections run, %zu skipped  %.2f s\n",
+                 packing.size(), packing.packing_fraction(), backbone_coordination_text(network, "C*").c_str(), network.rattlers,
                  sections_run, skipped.size(), seconds_since(wall_start));
   return 0;
 }

@@ -12,6 +12,7 @@
 #include "certify/jamming_certificate.hpp"
 #include "commands.hpp"
 #include "io/atomic_file.hpp"
+#include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
 #include "scene/scene.hpp"
@@ -73,10 +74,10 @@ double contact_tolerance(const CertifyOptions& options, const nlohmann::json& do
 
 int certify(const Arguments& args) {
   CertifyOptions options = parse(args);
+  const OutputClaim claim({options.packing_path}, {options.output_path, options.forces_path});
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();
-  const nlohmann::json document = load_json(options.packing_path);
-  const Packing packing = packing_from_json(document);
+  const auto [document, packing] = load_packing_document(options.packing_path);
   options.certificate.contact_tolerance = contact_tolerance(options, document);
 
   const JammingCertificate certificate = certify_jamming(packing, options.certificate);

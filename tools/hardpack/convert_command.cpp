@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "interop/format_dispatch.hpp"
 #include "interop/text_lines.hpp"
+#include "io/output_claim.hpp"
 #include "provenance.hpp"
 #include "scene/scene.hpp"
 
@@ -68,6 +69,7 @@ int convert(const Arguments& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();
   const ConvertOptions o = parse(args);
+  const OutputClaim claim({o.input}, {o.output});
   const PackingFormat from = o.from ? *o.from : packing_format_of_path(o.input);
   const PackingFormat to = o.to ? *o.to : packing_format_of_path(o.output);
 

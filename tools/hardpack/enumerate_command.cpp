@@ -9,6 +9,7 @@
 #include "enumeration/enumeration_document.hpp"
 #include "enumeration_plots.hpp"
 #include "io/atomic_file.hpp"
+#include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "mpi_world.hpp"
 #include "progress_line.hpp"
@@ -114,6 +115,7 @@ nlohmann::json run_trials(const EnumerateOptions& options, const Scene& scene, c
 
 int enumerate(const Arguments& args) {
   const EnumerateOptions options = parse(args);
+  const OutputClaim claim({options.scene_path}, {options.output_path, options.csv_path}, {options.plots_path});
   const Scene scene = load_scene(options.scene_path);
   validate_enumeration_scene(scene);
   const MpiWorld world;

@@ -7,8 +7,11 @@
 #include <optional>
 
 #include "analysis/packing_metrics.hpp"
+#include "backbone_text.hpp"
 #include "certify/jamming_certificate.hpp"
 #include "commands.hpp"
+#include "core/memory_limit.hpp"
+#include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "ls/ls_protocol.hpp"
 #include "mc/run_mc_growth.hpp"
@@ -21,6 +24,10 @@ namespace hardpack::cli {
 namespace {
 
 std::atomic<bool> interrupted{false};
+
+// Peak resident memory of a run, per particle: N = 1e6 (3D, LS) peaked at 1.17 GB while writing its
+// packing file, the running engine took 290-390 MB.
+constexpr double peak_bytes_per_particle = 1200;
 
 extern "C" void on_interrupt(int) { interrupted.store(true); }
 
@@ -110,9 +117,9 @@ int generate_mc(const Scene& scene, const GenerateOptions& options) {
        {"jamming_finish", jamming_finish_name(scene.mc.finish)}},
       false, clock);
   if (!options.quiet)
-    std::fprintf(stderr, "phi %.6f  iterations %llu  Z_backbone %.4f  rattlers %zu  %.2f s\n", result.packing.packing_fraction(),
-                 static_cast<unsigned long long>(result.iterations), network.backbone_coordination, network.rattlers,
-                 clock.wall());
+    std::fprintf(stderr, "phi %.6f  iterations %llu  %s  rattlers %zu  %.2f s\n", result.packing.packing_fraction(),
+                 static_cast<unsigned long long>(result.iterations), backbone_coordination_text(network, "Z_backbone").c_str(),
+                 network.rattlers, clock.wall());
   return 0;
 }
 
@@ -120,6 +127,7 @@ int generate_mc(const Scene& scene, const GenerateOptions& options) {
 
 int generate(const Arguments& args) {
   const GenerateOptions options = parse(args);
+  const OutputClaim claim({options.scene_path, options.resume_path}, {options.output_path});
   Scene scene;
   std::optional<LsCheckpoint> resume;
   if (!options.resume_path.empty()) {
@@ -133,6 +141,8 @@ int generate(const Arguments& args) {
   } else {
     scene = load_scene(options.scene_path);
   }
+  const std::string& scene_source = options.scene_path.empty() ? options.resume_path : options.scene_path;
+  require_memory_for(scene_source + ": particles.count", scene.count, peak_bytes_per_particle);
   if (scene.protocol == Scene::ProtocolKind::mc) {
     if (resume) throw ValidationError("--resume: checkpoints exist for the ls protocol only");
     return generate_mc(scene, options);
@@ -191,8 +201,8 @@ int generate(const Arguments& args) {
     return 130;
   }
   if (!options.quiet)
-    std::fprintf(stderr, "phi %.6f  p %.3e  Z_backbone %.4f  rattlers %zu  contacts %zu/%zu required  %.2f s\n",
-                 result.packing_fraction, result.reduced_pressure, network.backbone_coordination, network.rattlers,
+    std::fprintf(stderr, "phi %.6f  p %.3e  %s  rattlers %zu  contacts %zu/%zu required  %.2f s\n",
+                 result.packing_fraction, result.reduced_pressure, backbone_coordination_text(network, "Z_backbone").c_str(), network.rattlers,
                  network.backbone_contacts, network.isostatic_contacts, clock.wall());
   return 0;
 }

@@ -4,6 +4,8 @@
 #include <exception>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
 #include "scene/scene.hpp"
 
@@ -84,6 +86,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hardpack: unknown command '%s'\n%s", command.c_str(), usage);
     return 2;
   } catch (const hardpack::ValidationError& e) {
+    std::fprintf(stderr, "hardpack %s: %s\n", command.c_str(), e.what());
+    return 2;
+  } catch (const nlohmann::json::exception& e) {  // a member of an input document of the wrong type
     std::fprintf(stderr, "hardpack %s: %s\n", command.c_str(), e.what());
     return 2;
   } catch (const std::exception& e) {

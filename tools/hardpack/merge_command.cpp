@@ -7,6 +7,7 @@
 #include "enumeration/enumeration_document.hpp"
 #include "enumeration_plots.hpp"
 #include "io/atomic_file.hpp"
+#include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
 #include "scene/scene.hpp"
@@ -27,6 +28,7 @@ int merge(const Arguments& args) {
   }
   if (output_path.empty()) throw ValidationError("-o RESULT.json is required");
   if (inputs.empty()) throw ValidationError("at least one enumeration result to merge is required");
+  const OutputClaim claim(inputs, {output_path, csv_path}, {plots_path});
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();
 

@@ -8,13 +8,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 
 #include "analysis/contact_network.hpp"
 #include "commands.hpp"
 #include "interop/format_dispatch.hpp"
 #include "interop/text_lines.hpp"
+#include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "python_scripts.hpp"
 #include "scene/scene.hpp"
@@ -117,14 +117,7 @@ json render_spec(const RenderOptions& o) {
     spec["panels"] = json::array({panel_of(imported.packing, o.contact_tolerance, "")});
     return spec;
   }
-  std::ifstream in(o.input);
-  if (!in) throw std::runtime_error(o.input + ": cannot open for reading");
-  json document;
-  try {
-    document = json::parse(in);
-  } catch (const json::exception& e) {
-    throw ValidationError(o.input + ": not valid JSON: " + e.what());
-  }
+  const json document = load_json(o.input);
   try {
     if (document.is_object() && document.value("format", "") == "hardpack-enumeration") {
       spec["panels"] = enumeration_panels(document, o);
@@ -145,6 +138,7 @@ json render_spec(const RenderOptions& o) {
 
 int render(const Arguments& args) {
   const RenderOptions o = parse(args);
+  const OutputClaim claim({o.input}, {o.output});
   const json spec = render_spec(o);
   const fs::path script = find_python_script("render_packing.py", "HARDPACK_RENDER_SCRIPT");
 
