@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/matplotlib.hpp"
 #include "support/temporary_directory.hpp"
 #include "support/text_file.hpp"
 
@@ -200,6 +201,26 @@ TEST_CASE("a write that fails after the run keeps the result and says where (dir
   CHECK(document.at("format") == "hardpack-packing");
   CHECK(document.at("particles").at("radii").size() == 300);
   CHECK(document.at("interrupted") == false);
+}
+
+TEST_CASE("render: a picture whose directory was removed while drawing is kept, and render says where") {
+  if (!hardpack::testing::matplotlib_available()) {
+    MESSAGE("skipped: python3 cannot import matplotlib (Debian package python3-matplotlib)");
+    return;
+  }
+  const TemporaryDirectory dir("hardpack-cli-outputs");
+  const std::string packing = make_packing(dir);
+  fs::create_directories(dir / "gone");
+  Cli run(dir, {"render", packing, "-o", (dir / "gone" / "picture.png").string()});
+  REQUIRE(appears(dir / "gone" / "picture.png.lock"));
+  fs::remove_all(dir / "gone");
+  const Outcome outcome = run.wait();
+  CAPTURE(outcome.errors);
+  CHECK(outcome.status == 1);
+  CHECK_FALSE(contains(outcome.errors, "Traceback"));
+  const fs::path kept = dir / "keep" / ("hardpack-kept-" + std::to_string(run.pid()) + "-picture.png");
+  CHECK(contains(outcome.errors, "the result is kept in " + kept.string()));
+  CHECK(read_text(kept).substr(0, 8) == "\x89PNG\r\n\x1a\n");  // the PNG signature
 }
 
 TEST_CASE("a second writer of the same output is refused while the first runs; the first completes") {

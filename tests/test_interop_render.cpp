@@ -15,12 +15,14 @@
 
 #include "interop/format_dispatch.hpp"
 #include "support/lattices.hpp"
+#include "support/matplotlib.hpp"
 #include "support/temporary_directory.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
+using hardpack::testing::matplotlib_available;
 using hardpack::testing::TemporaryDirectory;
 
 int run_cli(const TemporaryDirectory& dir, const std::string& arguments) {
@@ -56,11 +58,6 @@ void check_png(const fs::path& path) {
   CHECK(height >= 400);
 }
 
-bool matplotlib_available() {
-  const char* given = std::getenv("HARDPACK_PYTHON");
-  const std::string python = given ? given : fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  return std::system((python + " -c 'import matplotlib, numpy' 2>/dev/null").c_str()) == 0;
-}
 
 }  // namespace
 

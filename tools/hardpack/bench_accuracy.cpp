@@ -12,6 +12,7 @@
 
 #include "accuracy_sweeps.hpp"
 #include "commands.hpp"
+#include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
 #include "python_scripts.hpp"
@@ -62,6 +63,7 @@ void draw_plots(const json& report, const std::string& directory) {
 
 int bench_accuracy(const Arguments& args) {
   const AccuracyCommand command = parse(args);
+  const OutputClaim claim({}, {command.output}, {command.plots});
   const AccuracySettings& settings = command.settings;
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();

@@ -115,10 +115,18 @@ nlohmann::json run_trials(const EnumerateOptions& options, const Scene& scene, c
 
 int enumerate(const Arguments& args) {
   const EnumerateOptions options = parse(args);
-  const OutputClaim claim({options.scene_path}, {options.output_path, options.csv_path}, {options.plots_path});
   const Scene scene = load_scene(options.scene_path);
   validate_enumeration_scene(scene);
   const MpiWorld world;
+  std::optional<OutputClaim> claim;  // rank 0 writes; a refusal there must end every rank
+  try {
+    if (world.rank() == 0) claim.emplace(Arguments{options.scene_path}, Arguments{options.output_path, options.csv_path},
+                                         Arguments{options.plots_path});
+  } catch (const ValidationError& e) {
+    if (world.size() == 1) throw;
+    std::fprintf(stderr, "hardpack enumerate: %s\n", e.what());
+    world.abort(2);
+  }
   if (world.size() > 1 && options.shard_count > 1)
     throw ValidationError("--shard: not under mpirun, whose ranks are the shards");
   const auto wall_start = std::chrono::steady_clock::now();

@@ -8,12 +8,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <optional>
 
 #include "analysis/contact_network.hpp"
 #include "commands.hpp"
+#include "core/input_file.hpp"
 #include "interop/format_dispatch.hpp"
 #include "interop/text_lines.hpp"
+#include "io/atomic_file.hpp"
 #include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "python_scripts.hpp"
@@ -142,14 +145,16 @@ int render(const Arguments& args) {
   const json spec = render_spec(o);
   const fs::path script = find_python_script("render_packing.py", "HARDPACK_RENDER_SCRIPT");
 
-  // The script draws into a temporary file beside the target, renamed over it once complete.
-  const fs::path target(o.output);
-  const RemovedAtExit drawing{fs::path(o.output + ".tmp." + std::to_string(::getpid()) + target.extension().string())};
+  // The script draws into a temporary file, then written to the target as every output is (atomically,
+  // kept elsewhere if the target's directory can no longer be written).
+  const RemovedAtExit drawing{fs::temp_directory_path() /
+                              ("hardpack-render-" + std::to_string(::getpid()) + fs::path(o.output).extension().string())};
   const int status = run_python_script(script, spec, {drawing.path.string()});
   if (status != 0)
     throw std::runtime_error("the drawing script failed (exit status " + std::to_string(status) + "): " + python_interpreter() +
                              " " + script.string());
-  fs::rename(drawing.path, target);
+  std::ifstream picture = open_input_file(drawing.path.string());
+  write_file_atomically(o.output, std::string(std::istreambuf_iterator<char>(picture), std::istreambuf_iterator<char>()));
   std::fprintf(stderr, "hardpack render: %zu panel(s) drawn into %s\n", spec.at("panels").size(), o.output.c_str());
   return 0;
 }
