@@ -20,10 +20,17 @@ namespace fs = std::filesystem;
 
 fs::path directory_of(const fs::path& path) { return path.has_parent_path() ? path.parent_path() : fs::path("."); }
 
+// Symbolic links resolved where the path exists, "." and ".." removed.
+fs::path normalised(const std::string& path) {
+  std::error_code error;
+  const fs::path canonical = fs::weakly_canonical(path, error);
+  return (error ? fs::absolute(path) : canonical).lexically_normal();
+}
+
 bool same_file(const std::string& a, const std::string& b) {
   std::error_code error;
   if (fs::exists(a, error) && fs::exists(b, error)) return fs::equivalent(a, b, error);
-  return fs::weakly_canonical(a, error).lexically_normal() == fs::weakly_canonical(b, error).lexically_normal();
+  return normalised(a) == normalised(b);
 }
 
 // Creates and removes a file in `directory`: the system's reason when that fails, else "".
