@@ -9,6 +9,7 @@
 #include "enumeration/enumeration_document.hpp"
 #include "enumeration_plots.hpp"
 #include "io/atomic_file.hpp"
+#include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "mpi_world.hpp"
 #include "progress_line.hpp"
@@ -117,6 +118,15 @@ int enumerate(const Arguments& args) {
   const Scene scene = load_scene(options.scene_path);
   validate_enumeration_scene(scene);
   const MpiWorld world;
+  std::optional<OutputClaim> claim;  // rank 0 writes; a refusal there must end every rank
+  try {
+    if (world.rank() == 0) claim.emplace(Arguments{options.scene_path}, Arguments{options.output_path, options.csv_path},
+                                         Arguments{options.plots_path});
+  } catch (const ValidationError& e) {
+    if (world.size() == 1) throw;
+    std::fprintf(stderr, "hardpack enumerate: %s\n", e.what());
+    world.abort(2);
+  }
   if (world.size() > 1 && options.shard_count > 1)
     throw ValidationError("--shard: not under mpirun, whose ranks are the shards");
   const auto wall_start = std::chrono::steady_clock::now();
