@@ -1,11 +1,14 @@
 // The pair search within a distance against a brute-force enumeration of every periodic image, in
 // boxes with many cells, fewer than three cells per axis, and narrower than twice the cutoff.
-// (Searches by relative gap are checked the same way through the contact network's tests.)
+// (Searches by relative gap are checked the same way through the contact network's tests.) With
+// sizes 1000 apart, searches by relative and by surface gap against the same brute force, in boxes
+// where every size class has its grid and where the largest class is narrower than its range.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -36,7 +39,72 @@ void check_against_brute_force(const Packing& packing, double cutoff) {
   }
 }
 
+// Radii cycling through `radii`, on the positions of a random packing.
+Packing with_radii(Packing packing, const std::vector<double>& radii) {
+  for (std::size_t i = 0; i < packing.size(); ++i) packing.radii[i] = radii[i % radii.size()];
+  return packing;
+}
+
+// The brute-force pairs with surface gap below absolute + relative (r_i + r_j): every pair image with
+// a relative gap below absolute / (2 r_min) + relative qualifies for the exact test.
+std::vector<testing::PairGap> brute_force_below_surface_gap(const Packing& packing, const SurfaceGapBound& bound) {
+  const double r_min = *std::min_element(packing.radii.begin(), packing.radii.end());
+  std::vector<testing::PairGap> pairs = testing::pairs_below(packing, bound.absolute / (2 * r_min) + bound.relative);
+  std::erase_if(pairs, [&](const testing::PairGap& pair) {
+    const double contact = packing.radii[pair.i] + packing.radii[pair.j];
+    return pair.gap * contact >= bound.absolute + bound.relative * contact;
+  });
+  return pairs;
+}
+
+template <class Search>
+void check_search(const Packing& packing, const std::vector<testing::PairGap>& expected, Search search) {
+  std::vector<testing::PairGap> found;
+  search([&](std::uint32_t i, std::uint32_t j, const double* separation) {
+    CHECK(i <= j);
+    found.push_back({i, j, relative_gap(packing, i, j, separation)});
+  });
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return std::tie(a.i, a.j, a.gap) < std::tie(b.i, b.j, b.gap); });
+  REQUIRE(found.size() == expected.size());
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    CHECK(found[k].i == expected[k].i);
+    CHECK(found[k].j == expected[k].j);
+    CHECK(found[k].gap == doctest::Approx(expected[k].gap).epsilon(1e-12));
+  }
+}
+
+void check_wide_ratio(const Packing& packing, double max_gap, const SurfaceGapBound& bound) {
+  check_search(packing, testing::pairs_below(packing, max_gap),
+               [&](const PairVisitor& visit) { for_each_pair_below_gap(packing, max_gap, visit); });
+  check_search(packing, brute_force_below_surface_gap(packing, bound),
+               [&](const PairVisitor& visit) { for_each_pair_below_surface_gap(packing, bound, visit); });
+}
+
 }  // namespace
+
+TEST_CASE("sizes 1000 apart: pairs below a relative or surface gap are the brute-force pairs, through every image") {
+  SUBCASE("3D, four size classes, each with its grid") {
+    check_wide_ratio(with_radii(testing::random_packing(3, 400, 12.0, 1, 1, 46), {1.0, 0.001, 0.03, 0.002, 0.4}), 0.5,
+                     {.absolute = 0.01, .relative = 0.02});
+  }
+  SUBCASE("2D, the largest class narrower than its range: all images for it, grids for the rest") {
+    check_wide_ratio(with_radii(testing::random_packing(2, 400, 5.0, 1, 1, 47), {2.0, 0.002, 0.01, 0.003}), 0.3,
+                     {.absolute = 0.02, .relative = 0.3});
+  }
+  SUBCASE("no pair in range") {
+    const Packing sparse = with_radii(testing::random_packing(3, 50, 40.0, 1, 1, 48), {1e-3, 1.0});
+    check_wide_ratio(sparse, 1e-6, {.absolute = 1e-6, .relative = 0});
+  }
+}
+
+TEST_CASE("a surface-gap bound must be finite, its absolute part >= 0 and its relative part > -1") {
+  const Packing packing = testing::random_packing(3, 10, 4.0, 0.5, 0.5, 49);
+  const PairVisitor ignore = [](std::uint32_t, std::uint32_t, const double*) {};
+  CHECK_THROWS_AS(for_each_pair_below_surface_gap(packing, {.absolute = -1e-3}, ignore), std::invalid_argument);
+  CHECK_THROWS_AS(for_each_pair_below_surface_gap(packing, {.relative = -1}, ignore), std::invalid_argument);
+  CHECK_THROWS_AS(for_each_pair_below_surface_gap(packing, {.absolute = std::nan("")}, ignore), std::invalid_argument);
+}
 
 TEST_CASE("pairs within a distance are the brute-force pairs, through every image") {
   SUBCASE("3D, cell list") {

@@ -4,7 +4,8 @@
 // must end, by an independent brute-force pair check, overlap-free, denser, with the backbone
 // contact count d (N' - 1) + 1 (or more) counted over all periodic images, and certified jammed by
 // the randomised-LP test; and the free-volume relation p ~ d phi_J / (phi_J - phi) must place the
-// start's jamming fraction near the result.
+// start's jamming fraction near the result. With sizes 1000 apart the finish stays within bounded
+// time and memory (its pairs by each pair's own contact distance) and ends overlap-free.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -21,6 +22,7 @@
 #include "ls/ls_protocol.hpp"
 #include "support/brute_force_overlap.hpp"
 #include "support/lattices.hpp"
+#include "support/resource_bounds.hpp"
 
 using namespace hardpack;
 
@@ -117,6 +119,27 @@ TEST_CASE("LS packings at p = 1e4 (3D N = 200, 2D bidisperse N = 200) jam exactl
     // Deterministic: the same start gives the same packing, bit for bit.
     CHECK(jam_by_sequential_lp(start.packing).packing.positions == jammed.packing.positions);
   }
+}
+
+TEST_CASE("sizes 1000 apart (3D bidisperse N = 100): the finish jams in bounded time and memory, no overlap") {
+  // Before the pairs were bounded by their own contact distance, this start needed more than 2 GB.
+  constexpr std::size_t memory_limit = std::size_t{2} << 30;
+  testing::bound_time_and_memory(300, memory_limit);
+  const nlohmann::json scene = {
+      {"dimension", 3}, {"seed", 2},
+      {"particles", {{"count", 100}, {"distribution", {{"type", "bidisperse"}, {"ratio", 1000}}}}},
+      {"protocol", {{"stop", {{"reduced_pressure", 1e6}}}, {"finish", "none"}}}};
+  const LsResult start = run_ls(parse_scene(scene));
+  const SequentialLpJamming jammed = jam_by_sequential_lp(start.packing);
+  MESSAGE(jammed.programs << " programs, " << jammed.last_pairs << " pairs in the last, phi "
+                          << start.packing.packing_fraction() << " -> " << jammed.packing.packing_fraction()
+                          << ", peak resident " << testing::peak_resident_bytes() / 1e6 << " MB");
+  CHECK(jammed.converged);
+  CHECK(jammed.packing.packing_fraction() > start.packing.packing_fraction());
+  CHECK(testing::smallest_relative_gap(jammed.packing) > -1e-13);
+  // Each particle meets a few neighbours in a program, not every particle within the largest reach.
+  CHECK(jammed.last_pairs < 10 * jammed.packing.size());
+  CHECK(testing::peak_resident_bytes() < std::size_t{200} << 20);
 }
 
 TEST_CASE("sequential LP jamming rejects bad options") {

@@ -21,106 +21,196 @@ namespace {
 // drops a pair that the exact test would keep. The exact test alone decides.
 constexpr double reach_margin = 1e-9;
 
-// Keeps the pair images with |s| < range, or with relative gap < range when RelativeGap. The choice
-// is a template parameter so that the test inlines into the pair loops.
-template <int Dim, bool RelativeGap>
+// Size classes span reaches within a factor 2 each; reaches more than 2^60 below the largest share the
+// last class (still correct: a class's cells are as wide as its largest reach).
+constexpr int last_size_class = 60;
+
+// What a search keeps: |s| < a, relative gap < g, or surface gap < a + g (r_i + r_j). A template
+// parameter, so that the test inlines into the pair loops.
+enum class RangeTest { distance, relative_gap, surface_gap };
+
+template <int Dim, RangeTest Test>
 class PairSearch {
  public:
-  PairSearch(const Packing& packing, double range, const PairVisitor& visit)
-      : packing_(packing), range_(range), visit_(visit) {
+  // For distance, absolute is the cutoff; for relative_gap, relative is the bound on the gap.
+  PairSearch(const Packing& packing, double absolute, double relative, const PairVisitor& visit)
+      : packing_(packing), absolute_(absolute), relative_(relative), visit_(visit) {
     for (int a = 0; a < Dim; ++a) box_[a] = packing.box[a];
-    const double r_max = *std::max_element(packing.radii.begin(), packing.radii.end());
-    if constexpr (RelativeGap) {
-      reach_per_contact_distance_ = (1 + std::max(range, 0.0)) * (1 + reach_margin);
-      search_radius_ = 2 * r_max * reach_per_contact_distance_;
-      longest_in_range_ = 2 * r_max * (1 + range);
-    } else {
-      search_radius_ = range * (1 + reach_margin);
-      longest_in_range_ = range;
-    }
+    // A pair in range is closer than reach_absolute_ + reach_per_contact_ (r_i + r_j).
+    reach_absolute_ = Test == RangeTest::relative_gap ? 0.0 : absolute;
+    reach_per_contact_ = Test == RangeTest::distance ? 0.0 : 1 + std::max(relative, 0.0);
   }
 
   void run() {
-    // A pair in range no longer than half the box along every axis has a single image in range, the
-    // minimum one. Otherwise (boxes narrower than twice the range) search all images.
-    bool single_image = true;
-    for (int a = 0; a < Dim; ++a) single_image = single_image && 2 * longest_in_range_ <= box_[a];
-    if (single_image) {
-      search_cells();
-    } else {
-      search_all_images();
+    make_size_classes();
+    for (std::size_t k = 0; k < classes_.size(); ++k) {
+      if (classes_[k].single_image) {
+        fill_grid(classes_[k]);
+        search_within_cells(classes_[k]);
+      } else {
+        search_all_images(k);
+      }
+    }
+    for (std::size_t k = 0; k < classes_.size(); ++k) {
+      if (!classes_[k].single_image) continue;
+      for (std::size_t finer = k + 1; finer < classes_.size(); ++finer)
+        for (const std::uint32_t j : classes_[finer].members) search_coarser_cells(j, classes_[k]);
     }
   }
 
  private:
+  // The particles of one size class and their grid.
+  struct SizeClass {
+    std::vector<std::uint32_t> members;  // increasing
+    double longest_in_range = 0;         // no pair with its larger member here is longer in range
+    bool single_image = true;            // 2 longest_in_range <= every box length
+    IntVec<Dim> cells;
+    std::vector<int> first;              // members of cell c: by_cell[first[c] .. first[c + 1])
+    std::vector<std::uint32_t> by_cell;
+  };
+
   Vec<Dim> position(std::size_t i) const { return Eigen::Map<const Vec<Dim>>(packing_.position(i)); }
+
+  // The largest separation at which i is in range of a particle no larger than itself.
+  double own_reach(std::size_t i) const { return reach_absolute_ + reach_per_contact_ * 2 * packing_.radii[i]; }
 
   // The distance within which the pair i, j may be in range, with the margin.
   double reach(std::size_t i, std::size_t j) const {
-    if constexpr (RelativeGap) return (packing_.radii[i] + packing_.radii[j]) * reach_per_contact_distance_;
-    return search_radius_;
+    return (reach_absolute_ + reach_per_contact_ * (packing_.radii[i] + packing_.radii[j])) * (1 + reach_margin);
   }
 
   void consider(std::uint32_t i, std::uint32_t j, const Vec<Dim>& separation) const {
     bool in_range;
-    if constexpr (RelativeGap) {
-      in_range = relative_gap(packing_, i, j, separation.data()) < range_;
+    if constexpr (Test == RangeTest::distance) {
+      in_range = separation.squaredNorm() < absolute_ * absolute_;
+    } else if constexpr (Test == RangeTest::relative_gap) {
+      in_range = relative_gap(packing_, i, j, separation.data()) < relative_;
     } else {
-      in_range = separation.squaredNorm() < range_ * range_;
+      double length = 0;
+      for (int a = 0; a < Dim; ++a) length += separation[a] * separation[a];
+      const double contact = packing_.radii[i] + packing_.radii[j];
+      in_range = std::sqrt(length) - contact < absolute_ + relative_ * contact;
     }
     if (in_range) visit_(i, j, separation.data());
   }
 
-  // Cells at least search_radius_ wide: a pair in range lies in the same or adjacent cells. Along an
-  // axis with fewer than three cells every cell is adjacent to every other, whatever its width: two
-  // cells there cost nothing and keep the particles of each cell pair closer in memory than one.
-  void search_cells() {
-    // More cells than about 2 N only costs memory: cap them, larger cells stay correct.
-    const int cap = std::max(2, static_cast<int>(std::ceil(std::pow(2.0 * packing_.size(), 1.0 / Dim))));
-    for (int a = 0; a < Dim; ++a)
-      cells_[a] = std::clamp(static_cast<int>(std::min(box_[a] / search_radius_, 1e9)), 2, cap);
-    const int cell_count = cells_.prod();
-    std::vector<int> cell_of(packing_.size());
-    std::vector<int> first(cell_count + 1, 0);
-    for (std::size_t i = 0; i < packing_.size(); ++i) {
-      IntVec<Dim> cell;
-      for (int a = 0; a < Dim; ++a) {
-        const double x = wrap_into_box(packing_.position(i)[a], box_[a]);
-        cell[a] = std::min(cells_[a] - 1, static_cast<int>(x / box_[a] * cells_[a]));
-      }
-      cell_of[i] = linear_index(cell);
-      ++first[cell_of[i] + 1];
+  // Visits the pair of distinct particles a, b (either order) at separation x_b - x_a.
+  void consider_ordered(std::uint32_t a, std::uint32_t b, const Vec<Dim>& separation) const {
+    if (a < b) {
+      consider(a, b, separation);
+    } else {
+      consider(b, a, -separation);
     }
-    for (int c = 0; c < cell_count; ++c) first[c + 1] += first[c];
-    std::vector<std::uint32_t> members(packing_.size());
-    std::vector<int> filled(first.begin(), first.end() - 1);
-    for (std::size_t i = 0; i < packing_.size(); ++i) members[filled[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  }
 
-    IntVec<Dim> adjacent_count;  // distinct adjacent cells per axis, the cell itself included
-    for (int a = 0; a < Dim; ++a) adjacent_count[a] = std::min(cells_[a], 3);
+  // Classes by the binary exponent of the reach, coarsest first; empty classes are left out.
+  void make_size_classes() {
+    double largest = 0;
+    for (std::size_t i = 0; i < packing_.size(); ++i) largest = std::max(largest, own_reach(i));
+    const int top = std::ilogb(largest);
+    std::array<std::vector<std::uint32_t>, last_size_class + 1> members;
+    for (std::uint32_t i = 0; i < packing_.size(); ++i) {
+      const double r = own_reach(i);
+      const int k = r > 0 ? std::clamp(top - std::ilogb(r), 0, last_size_class) : last_size_class;
+      members[k].push_back(i);
+    }
+    for (auto& list : members) {
+      if (list.empty()) continue;
+      SizeClass& size_class = classes_.emplace_back();
+      size_class.members = std::move(list);
+      // The finer particle's own reach is at most the coarser one's, which bounds the pair's reach.
+      for (const std::uint32_t i : size_class.members)
+        size_class.longest_in_range = std::max(size_class.longest_in_range, own_reach(i));
+      for (int a = 0; a < Dim; ++a)
+        size_class.single_image = size_class.single_image && 2 * size_class.longest_in_range <= box_[a];
+    }
+  }
+
+  // Cells at least as wide as the class's reach: a pair in range lies in the same or adjacent cells.
+  // Along an axis with fewer than three cells every cell is adjacent to every other, whatever its
+  // width: two cells there cost nothing and keep the particles of each cell pair closer in memory than
+  // one. More cells than about 2 members only cost memory: capped, larger cells stay correct.
+  void fill_grid(SizeClass& size_class) const {
+    const double width = size_class.longest_in_range * (1 + reach_margin);
+    const int cap = std::max(2, static_cast<int>(std::ceil(std::pow(2.0 * size_class.members.size(), 1.0 / Dim))));
+    for (int a = 0; a < Dim; ++a)
+      size_class.cells[a] = std::clamp(static_cast<int>(std::min(box_[a] / width, 1e9)), 2, cap);
+    const int cell_count = size_class.cells.prod();
+    std::vector<int> cell_of(size_class.members.size());
+    size_class.first.assign(cell_count + 1, 0);
+    for (std::size_t m = 0; m < size_class.members.size(); ++m) {
+      cell_of[m] = linear_index(cell_containing(size_class.members[m], size_class.cells), size_class.cells);
+      ++size_class.first[cell_of[m] + 1];
+    }
+    for (int c = 0; c < cell_count; ++c) size_class.first[c + 1] += size_class.first[c];
+    size_class.by_cell.resize(size_class.members.size());
+    std::vector<int> filled(size_class.first.begin(), size_class.first.end() - 1);
+    for (std::size_t m = 0; m < size_class.members.size(); ++m)
+      size_class.by_cell[filled[cell_of[m]]++] = size_class.members[m];
+  }
+
+  IntVec<Dim> cell_containing(std::uint32_t i, const IntVec<Dim>& cells) const {
+    IntVec<Dim> cell;
+    for (int a = 0; a < Dim; ++a) {
+      const double x = wrap_into_box(packing_.position(i)[a], box_[a]);
+      cell[a] = std::min(cells[a] - 1, static_cast<int>(x / box_[a] * cells[a]));
+    }
+    return cell;
+  }
+
+  // The o-th of the distinct cells adjacent to `cell` (itself included), o < adjacent_count(cells).
+  static IntVec<Dim> adjacent_cell(const IntVec<Dim>& cell, const IntVec<Dim>& cells, int o) {
+    IntVec<Dim> neighbour;
+    for (int a = 0, rest = o; a < Dim; ++a) {
+      const int along = std::min(cells[a], 3);
+      const int step = rest % along;
+      rest /= along;
+      neighbour[a] = cells[a] >= 3 ? (cell[a] + step - 1 + cells[a]) % cells[a] : step;
+    }
+    return neighbour;
+  }
+
+  static int adjacent_count(const IntVec<Dim>& cells) {
+    int count = 1;
+    for (int a = 0; a < Dim; ++a) count *= std::min(cells[a], 3);
+    return count;
+  }
+
+  Vec<Dim> minimum_image_separation(std::uint32_t from, std::uint32_t to) const {
+    Vec<Dim> separation = position(to) - position(from);
+    for (int a = 0; a < Dim; ++a) separation[a] = minimum_image(separation[a], box_[a]);
+    return separation;
+  }
+
+  // Pairs within one class. Each unordered pair is met from both of its cells; i < j keeps one of the
+  // two. A cell lists its members in increasing order, so within one cell the pairs with i < j
+  // follow p.
+  void search_within_cells(const SizeClass& size_class) const {
+    const int cell_count = size_class.cells.prod();
     for (int c = 0; c < cell_count; ++c) {
-      const IntVec<Dim> cell = multi_index(c);
-      for (int o = 0; o < adjacent_count.prod(); ++o) {
-        IntVec<Dim> neighbour;
-        for (int a = 0, rest = o; a < Dim; ++a) {
-          const int step = rest % adjacent_count[a];
-          rest /= adjacent_count[a];
-          neighbour[a] = cells_[a] >= 3 ? (cell[a] + step - 1 + cells_[a]) % cells_[a] : step;
-        }
-        const int n = linear_index(neighbour);
-        // Each unordered pair is met from both of its cells; i < j keeps one of the two. A cell lists
-        // its members in increasing order, so within one cell the pairs with i < j follow p.
-        for (int p = first[c]; p < first[c + 1]; ++p) {
-          const std::uint32_t i = members[p];
-          const Vec<Dim> x_i = position(i);
-          for (int q = n == c ? p + 1 : first[n]; q < first[n + 1]; ++q) {
-            const std::uint32_t j = members[q];
+      const IntVec<Dim> cell = multi_index(c, size_class.cells);
+      for (int o = 0; o < adjacent_count(size_class.cells); ++o) {
+        const int n = linear_index(adjacent_cell(cell, size_class.cells, o), size_class.cells);
+        for (int p = size_class.first[c]; p < size_class.first[c + 1]; ++p) {
+          const std::uint32_t i = size_class.by_cell[p];
+          for (int q = n == c ? p + 1 : size_class.first[n]; q < size_class.first[n + 1]; ++q) {
+            const std::uint32_t j = size_class.by_cell[q];
             if (i >= j) continue;
-            Vec<Dim> separation = position(j) - x_i;
-            for (int a = 0; a < Dim; ++a) separation[a] = minimum_image(separation[a], box_[a]);
-            consider(i, j, separation);
+            consider(i, j, minimum_image_separation(i, j));
           }
         }
+      }
+    }
+  }
+
+  // Pairs of particle j with the members of a coarser class, each met once, from j.
+  void search_coarser_cells(std::uint32_t j, const SizeClass& coarser) const {
+    const IntVec<Dim> cell = cell_containing(j, coarser.cells);
+    for (int o = 0; o < adjacent_count(coarser.cells); ++o) {
+      const int n = linear_index(adjacent_cell(cell, coarser.cells, o), coarser.cells);
+      for (int q = coarser.first[n]; q < coarser.first[n + 1]; ++q) {
+        const std::uint32_t i = coarser.by_cell[q];
+        consider_ordered(i, j, minimum_image_separation(i, j));
       }
     }
   }
@@ -129,27 +219,32 @@ class PairSearch {
   // the reach.
   using AxisImages = boost::container::small_vector<std::pair<int, double>, 3>;
 
-  // Boxes narrower than twice the range: every pair, through every image within reach, including a
-  // particle's own images. Image shifts s and -s of a particle with itself are one image pair: keep
-  // the shift whose first non-zero component is positive.
-  void search_all_images() const {
+  // A class whose range exceeds half a box length: each member with every particle of its own class
+  // (itself included) and of every finer class, through every image within reach. Image shifts s and
+  // -s of a particle with itself are one image pair: keep the shift whose first non-zero component is
+  // positive.
+  void search_all_images(std::size_t k) const {
+    const std::vector<std::uint32_t>& members = classes_[k].members;
+    for (std::size_t p = 0; p < members.size(); ++p) {
+      for (std::size_t q = p; q < members.size(); ++q) search_images(members[p], members[q]);
+      for (std::size_t finer = k + 1; finer < classes_.size(); ++finer)
+        for (const std::uint32_t j : classes_[finer].members) search_images(std::min(members[p], j), std::max(members[p], j));
+    }
+  }
+
+  void search_images(std::uint32_t i, std::uint32_t j) const {
     std::array<AxisImages, Dim> candidates;
-    for (std::uint32_t i = 0; i < packing_.size(); ++i) {
-      for (std::uint32_t j = i; j < packing_.size(); ++j) {
-        const double pair_reach = reach(i, j);
-        const Vec<Dim> base = position(j) - position(i);
-        for (int a = 0; a < Dim; ++a) {
-          candidates[a].clear();
-          const double nearest = minimum_image(base[a], box_[a]);
-          const int shifts = static_cast<int>(std::ceil(pair_reach / box_[a]));
-          for (int k = -shifts; k <= shifts; ++k) {
-            const double component = nearest + k * box_[a];
-            if (std::abs(component) < pair_reach) candidates[a].emplace_back(k, component);
-          }
-        }
-        visit_images(i, j, candidates, 0, Vec<Dim>::Zero(), 0);
+    const double pair_reach = reach(i, j);
+    const Vec<Dim> base = position(j) - position(i);
+    for (int a = 0; a < Dim; ++a) {
+      const double nearest = minimum_image(base[a], box_[a]);
+      const int shifts = static_cast<int>(std::ceil(pair_reach / box_[a]));
+      for (int k = -shifts; k <= shifts; ++k) {
+        const double component = nearest + k * box_[a];
+        if (std::abs(component) < pair_reach) candidates[a].emplace_back(k, component);
       }
     }
+    visit_images(i, j, candidates, 0, Vec<Dim>::Zero(), 0);
   }
 
   // Walks the product of the per-axis candidates; sign is the sign of the first non-zero shift so far.
@@ -165,38 +260,36 @@ class PairSearch {
     }
   }
 
-  int linear_index(const IntVec<Dim>& cell) const {
+  static int linear_index(const IntVec<Dim>& cell, const IntVec<Dim>& cells) {
     int index = 0;
-    for (int a = Dim - 1; a >= 0; --a) index = index * cells_[a] + cell[a];
+    for (int a = Dim - 1; a >= 0; --a) index = index * cells[a] + cell[a];
     return index;
   }
 
-  IntVec<Dim> multi_index(int index) const {
+  static IntVec<Dim> multi_index(int index, const IntVec<Dim>& cells) {
     IntVec<Dim> cell;
     for (int a = 0; a < Dim; ++a) {
-      cell[a] = index % cells_[a];
-      index /= cells_[a];
+      cell[a] = index % cells[a];
+      index /= cells[a];
     }
     return cell;
   }
 
   const Packing& packing_;
-  const double range_;
+  const double absolute_, relative_;
   const PairVisitor& visit_;
   Vec<Dim> box_;
-  double longest_in_range_ = 0;            // no pair in range is longer (up to rounding)
-  double search_radius_ = 0;               // at least every pair's reach
-  double reach_per_contact_distance_ = 0;  // reach / (r_i + r_j), for RelativeGap
-  IntVec<Dim> cells_;
+  double reach_absolute_ = 0, reach_per_contact_ = 0;
+  std::vector<SizeClass> classes_;  // coarsest first
 };
 
-template <bool RelativeGap>
-void search_pairs(const Packing& packing, double range, const PairVisitor& visit) {
+template <RangeTest Test>
+void search_pairs(const Packing& packing, double absolute, double relative, const PairVisitor& visit) {
   if (packing.size() == 0) return;
   if (packing.dimension == 2) {
-    PairSearch<2, RelativeGap>(packing, range, visit).run();
+    PairSearch<2, Test>(packing, absolute, relative, visit).run();
   } else {
-    PairSearch<3, RelativeGap>(packing, range, visit).run();
+    PairSearch<3, Test>(packing, absolute, relative, visit).run();
   }
 }
 
@@ -224,14 +317,23 @@ void for_each_pair_within(const Packing& packing, double cutoff, const PairVisit
   check_periodic_packing(packing, "pair search");
   if (!(cutoff > 0) || !std::isfinite(cutoff))
     throw std::invalid_argument("pair search: cutoff must be positive and finite, got " + std::to_string(cutoff));
-  search_pairs<false>(packing, cutoff, visit);
+  search_pairs<RangeTest::distance>(packing, cutoff, 0, visit);
 }
 
 void for_each_pair_below_gap(const Packing& packing, double max_gap, const PairVisitor& visit) {
   check_periodic_packing(packing, "pair search");
   if (!(max_gap > -1) || !std::isfinite(max_gap))
     throw std::invalid_argument("pair search: max_gap must be finite and > -1, got " + std::to_string(max_gap));
-  search_pairs<true>(packing, max_gap, visit);
+  search_pairs<RangeTest::relative_gap>(packing, 0, max_gap, visit);
+}
+
+void for_each_pair_below_surface_gap(const Packing& packing, const SurfaceGapBound& bound, const PairVisitor& visit) {
+  check_periodic_packing(packing, "pair search");
+  if (!(bound.absolute >= 0) || !std::isfinite(bound.absolute) || !(bound.relative > -1) || !std::isfinite(bound.relative))
+    throw std::invalid_argument("pair search: the surface-gap bound needs a finite absolute part >= 0 and a finite "
+                                "relative part > -1, got " + std::to_string(bound.absolute) + " and " +
+                                std::to_string(bound.relative));
+  search_pairs<RangeTest::surface_gap>(packing, bound.absolute, bound.relative, visit);
 }
 
 }  // namespace hardpack

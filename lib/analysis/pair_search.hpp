@@ -1,7 +1,17 @@
 #pragma once
-// The pair search of the analyses: every pair of a periodic packing, and every periodic image of a
-// pair, closer than a distance or with a relative gap below a bound. A cell list; boxes narrower than
-// twice the range fall back to all pairs through all images within reach.
+// The pair search of the analyses, the certificate and the jamming finish: every pair of a periodic
+// packing, and every periodic image of a pair, closer than a distance, with a relative gap below a
+// bound, or with a surface gap below a bound that may grow with the pair's contact distance.
+//
+// Cell lists by size class, so that wide size distributions stay linear in N: a particle's reach is
+// the largest separation at which it can be in range of a particle no larger than itself, and the
+// particles are classed by the binary exponent of their reach (class k: reaches within a factor 2,
+// below those of class k - 1). Each class has its own grid, with cells at least as wide as the
+// class's largest reach (at most about 2 cells per member). A pair meets in the grid of its larger
+// member's class, in the same or an adjacent cell: a particle looks for its partners in the grids of
+// its own and every coarser class, 3^d cells each. A class whose reach exceeds half the shortest box
+// length (a box narrower than twice the range) pairs its members with every particle of its own and
+// every finer class through all images within reach instead.
 #include <cstdint>
 #include <functional>
 
@@ -27,5 +37,15 @@ void for_each_pair_within(const Packing& packing, double cutoff, const PairVisit
 
 // Every pair image with relative_gap < max_gap; max_gap must be finite and > -1.
 void for_each_pair_below_gap(const Packing& packing, double max_gap, const PairVisitor& visit);
+
+// A bound on a pair's surface gap |s| - (r_i + r_j) that grows with its contact distance: below
+// absolute + relative (r_i + r_j).
+struct SurfaceGapBound {
+  double absolute = 0;  // a length, finite and >= 0
+  double relative = 0;  // finite, > -1
+};
+
+// Every pair image whose surface gap is below the bound.
+void for_each_pair_below_surface_gap(const Packing& packing, const SurfaceGapBound& bound, const PairVisitor& visit);
 
 }  // namespace hardpack

@@ -4,15 +4,16 @@
 #include <cmath>
 #include <tuple>
 
-#include "analysis/pair_search.hpp"
-
 namespace hardpack {
 
-std::vector<BackbonePair> backbone_pairs(const Packing& packing, const std::vector<std::uint8_t>& member,
-                                         double max_relative_gap) {
+namespace {
+
+// The member pairs that `search` visits, sorted.
+template <class Search>
+std::vector<BackbonePair> member_pairs(const Packing& packing, const std::vector<std::uint8_t>& member, Search search) {
   std::vector<BackbonePair> pairs;
   const int d = packing.dimension;
-  for_each_pair_below_gap(packing, max_relative_gap, [&](std::uint32_t i, std::uint32_t j, const double* s) {
+  search([&](std::uint32_t i, std::uint32_t j, const double* s) {
     if (i == j || !member[i] || !member[j]) return;
     double length = 0;
     for (int a = 0; a < d; ++a) length += s[a] * s[a];
@@ -28,6 +29,20 @@ std::vector<BackbonePair> backbone_pairs(const Packing& packing, const std::vect
     return std::tie(a.i, a.j, a.surface_gap) < std::tie(b.i, b.j, b.surface_gap);
   });
   return pairs;
+}
+
+}  // namespace
+
+std::vector<BackbonePair> backbone_pairs(const Packing& packing, const std::vector<std::uint8_t>& member,
+                                         double max_relative_gap) {
+  return member_pairs(packing, member,
+                      [&](const PairVisitor& visit) { for_each_pair_below_gap(packing, max_relative_gap, visit); });
+}
+
+std::vector<BackbonePair> backbone_pairs(const Packing& packing, const std::vector<std::uint8_t>& member,
+                                         const SurfaceGapBound& bound) {
+  return member_pairs(packing, member,
+                      [&](const PairVisitor& visit) { for_each_pair_below_surface_gap(packing, bound, visit); });
 }
 
 }  // namespace hardpack

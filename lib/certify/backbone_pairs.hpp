@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "analysis/pair_search.hpp"
 #include "core/packing.hpp"
 
 namespace hardpack {
@@ -23,5 +24,9 @@ struct BackbonePair {
 // force.
 std::vector<BackbonePair> backbone_pairs(const Packing& packing, const std::vector<std::uint8_t>& member,
                                          double max_relative_gap);
+// The same with surface gap below a bound (analysis/pair_search.hpp): the pairs that a motion could
+// close, whose gaps are bounded in length rather than relative to the pair's contact distance.
+std::vector<BackbonePair> backbone_pairs(const Packing& packing, const std::vector<std::uint8_t>& member,
+                                         const SurfaceGapBound& bound);
 
 }  // namespace hardpack

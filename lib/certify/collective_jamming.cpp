@@ -24,10 +24,7 @@ std::uint32_t most_coordinated(const std::vector<std::uint8_t>& member, const st
 
 std::vector<BackbonePair> closable_pairs(const Packing& packing, const std::vector<std::uint8_t>& member, double bound) {
   const double closable_gap = 2 * std::sqrt(static_cast<double>(packing.dimension)) * bound;
-  const double r_min = *std::min_element(packing.radii.begin(), packing.radii.end());
-  std::vector<BackbonePair> pairs = backbone_pairs(packing, member, closable_gap / (2 * r_min));
-  std::erase_if(pairs, [&](const BackbonePair& pair) { return pair.surface_gap >= closable_gap; });
-  return pairs;
+  return backbone_pairs(packing, member, SurfaceGapBound{.absolute = closable_gap});
 }
 
 CollectiveJamming compute_collective_jamming(const Packing& packing, const std::vector<std::uint8_t>& member,

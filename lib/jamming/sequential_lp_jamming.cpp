@@ -49,19 +49,20 @@ Step solve_step(const Packing& packing, double bound, Basis& basis) {
   const std::size_t n = packing.size();
   const int d = packing.dimension;
   const double mean_diameter = packing.mean_diameter();
-  const auto [r_min, r_max] = std::minmax_element(packing.radii.begin(), packing.radii.end());
 
   // Unknowns y = dx / D in [-1, 1] and e = eps * mean diameter / D in [0, e_max]. A pair closes by at
-  // most `reach`; a pair farther apart than `reach` plus the largest growth of a contact distance
-  // cannot constrain the step, so only nearer pairs enter the program.
+  // most `reach`; a pair whose surface gap exceeds `reach` plus the largest growth of its own contact
+  // distance, e_max (D / mean diameter) (r_i + r_j), cannot constrain the step, so only nearer pairs
+  // enter the program (a bound by the pair's own contact distance: with the largest one for every
+  // pair, wide size distributions would bring in (r_max / r_min)^d times too many).
   const double reach = 2 * std::sqrt(static_cast<double>(d)) * bound;
   const double largest_e = 2 * std::sqrt(static_cast<double>(d));
-  const double cutoff = reach + largest_e * bound * (2 * *r_max) / mean_diameter;
+  const SurfaceGapBound could_constrain{.absolute = reach, .relative = largest_e * bound / mean_diameter};
 
   SparseLp lp;
   for (std::size_t c = 0; c < n * static_cast<std::size_t>(d); ++c) lp.add_column(-1, 1, 0);
   const int growth_column = lp.add_column(0, largest_e, 1);
-  const std::vector<BackbonePair> pairs = backbone_pairs(packing, std::vector<std::uint8_t>(n, 1), cutoff / (2 * *r_min));
+  const std::vector<BackbonePair> pairs = backbone_pairs(packing, std::vector<std::uint8_t>(n, 1), could_constrain);
   for (const BackbonePair& pair : pairs) {
     // n . (y_j - y_i) - (sigma_ij / mean diameter) e >= -h_ij / D; an overlap from round-off counts as
     // touching, so the zero step stays feasible.
