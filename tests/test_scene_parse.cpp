@@ -121,6 +121,8 @@ std::vector<Rejection> rejections() {
       {scene_with({{"protocol", {{"type", "mc"}, {"finish", "slow_compression"}}}}), "protocol.finish",
        "\"slow_compression\""},
       {scene_with({{"protocol", {{"stop", {{"reduced_pressure", 1}}}}}}), "protocol.stop.reduced_pressure", "1"},
+      {scene_with({{"protocol", {{"stop", {{"reduced_pressure", 2e14}}}}}}), "protocol.stop.reduced_pressure",
+       "200000000000000.0"},
       {scene_with({{"protocol", {{"stop", {{"packing_fraction", 1}}}}}}), "protocol.stop.packing_fraction", "1"},
       {scene_with({{"protocol", {{"stop", {{"collisions", 0}}}}}}), "protocol.stop.collisions", "0"},
       {scene_with({{"protocol", {{"stop", {{"collisions", 1e3 + 0.5}}}}}}), "protocol.stop.collisions", "1000.5"},
@@ -185,7 +187,7 @@ std::vector<Scene> unusual_scenes() {
              {"growth_rate", 0},
              {"equilibration_time", 2.5},
              {"stop",
-              {{"reduced_pressure", 1e300},
+              {{"reduced_pressure", 1e13 * (0.1 + 0.2)},
                {"packing_fraction", 0.55},
                {"collisions", 123456789012ULL},
                {"time", 1e-3}}},
@@ -251,6 +253,11 @@ TEST_CASE("the documented error messages are exact") {
   CHECK(rejection_message(scene_with(
             {{"particles", {{"count", 5}, {"distribution", {{"type", "list"}, {"radii", {1, 1, 1, 0, 1}}}}}}})) ==
         "particles.distribution.radii[3]: must be > 0, got 0");
+  // Above the pressure's plateau in double precision (scene.hpp) a run would never end.
+  CHECK(rejection_message(scene_with({{"protocol", {{"stop", {{"reduced_pressure", 2e14}}}}}})) ==
+        "protocol.stop.reduced_pressure: must be <= 1e+13: in double precision the pressure saturates near 1e14, "
+        "where relative gaps reach the round-off of the collision arithmetic, so a higher stop is never reached, "
+        "got 200000000000000.0");
   CHECK(rejection_message(scene_with({{"protocol", {{"stop", {{"foo", 1}}}}}}))
             .starts_with("protocol.stop.foo: unknown key"));
 }

@@ -4,6 +4,7 @@
 #include <boost/random/uniform_01.hpp>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -228,8 +229,11 @@ class LsRun {
     auto& md = engine(growing_, LinearGrowth{state_.scale, rate});
     forget_counts(md);
     state_.reduced_pressure = window(md, protocol_.rescale_period, time_to_target_fraction(rate));
+    // The start left the packing at or beyond stop.packing_fraction: the window ran for no time.
+    pressure_measured_ = last_kinetic_integral_ > 0;
     rescale_to_unit_temperature();
     if (compression_should_stop()) {
+      if (!pressure_measured_) stop_reason_ += "_at_start";
       if (protocol_.finish == JammingFinish::linear_programming && stop_reason_ == "reduced_pressure") jam_exactly();
       enter("done");
     }
@@ -294,7 +298,7 @@ class LsRun {
 
   LsResult finish_result(LsResult result) {
     result.packing = current_packing();
-    result.reduced_pressure = state_.reduced_pressure;
+    result.reduced_pressure = pressure_measured_ ? state_.reduced_pressure : std::numeric_limits<double>::quiet_NaN();
     result.packing_fraction = packing_fraction(state_.scale);
     result.collisions = state_.collisions;
     result.events = state_.events;
@@ -335,6 +339,7 @@ class LsRun {
   std::uint64_t measured_collisions_ = 0;
   double engine_bytes_ = 0;
   std::string stop_reason_;
+  bool pressure_measured_ = true;
   int finish_programs_ = 0;
   double finish_growth_ = 0;
   bool finish_converged_ = false;

@@ -59,7 +59,8 @@ struct LsControl {
 
 struct LsResult {
   Packing packing;
-  double reduced_pressure = 0;   // of the last window (NVE: over the whole measurement)
+  double reduced_pressure = 0;   // of the last window (NVE: over the whole measurement); NaN (JSON null)
+                                 // when the stop was met at the start, before any window measured it
   double packing_fraction = 0;
   std::uint64_t collisions = 0;
   std::uint64_t events = 0;
@@ -67,7 +68,8 @@ struct LsResult {
   double measured_time = 0;      // NVE: length of the measurement
   double collision_rate = 0;     // NVE: collisions per particle per unit time during the measurement
   double kinetic_temperature = 0;
-  std::string stop_reason;       // "reduced_pressure", "packing_fraction", "collisions", "time", "interrupted"
+  std::string stop_reason;       // "reduced_pressure", "packing_fraction", "collisions", "time", "interrupted",
+                                 // or "packing_fraction_at_start" (the start reached stop.packing_fraction)
   std::string finish;            // the jamming finish used
   double contact_tolerance = 0;  // relative gap below which a pair of the packing is a contact
   // The linear-programming finish, when it ran (see jamming/sequential_lp_jamming.hpp).

@@ -245,6 +245,12 @@ StopCriteria read_stop(const ObjectReader& reader) {
   reader.allow_only({"reduced_pressure", "packing_fraction", "collisions", "time"});
   StopCriteria stop;
   stop.reduced_pressure = reader.number("reduced_pressure", above(1)).value_or(stop.reduced_pressure);
+  if (stop.reduced_pressure > max_stop_reduced_pressure)
+    fail(reader.path_of("reduced_pressure"),
+         "must be <= " + format_bound(max_stop_reduced_pressure) +
+             ": in double precision the pressure saturates near 1e14, where relative gaps reach the round-off of "
+             "the collision arithmetic, so a higher stop is never reached",
+         reader.required("reduced_pressure"));
   stop.packing_fraction = reader.number("packing_fraction", open_interval(0, 1));
   stop.collisions = reader.integer("collisions", 1);
   stop.time = reader.number("time", above(0));

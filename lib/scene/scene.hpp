@@ -27,6 +27,14 @@ struct SizeDistribution {
   std::vector<double> radii;    // list: relative radii, one per particle
 };
 
+// The highest stop.reduced_pressure a scene may ask for. In double precision an LS compression stops
+// gaining pressure near 1e14 (measured, growth rate 1e-2: 3D N = 30, 100, 1000 at 1.2-1.3e14, 2D
+// N = 100 at 2.5e14): the relative gaps, ~d / p = 1e-14, reach the round-off of the collision
+// arithmetic (contact distances and separations of order 1, positions of order L, each good to a few
+// 1e-16), and collisions then keep the gaps there however long the run. A stop above the plateau is
+// never reached; one at 1e13, an order below, is.
+inline constexpr double max_stop_reduced_pressure = 1e13;
+
 struct StopCriteria {
   double reduced_pressure = 1e12;                 // stop when p = PV/(NkT) exceeds this
   std::optional<double> packing_fraction;         // stop when phi reaches this
