@@ -8,15 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
-
-#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
@@ -24,6 +20,7 @@
 #include "core/packing.hpp"
 #include "io/packing_json.hpp"
 #include "support/brute_force_overlap.hpp"
+#include "support/cli_process.hpp"
 #include "support/lattices.hpp"
 #include "support/temporary_directory.hpp"
 
@@ -34,26 +31,8 @@ using hardpack::testing::TemporaryDirectory;
 
 namespace {
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-struct Outcome {
-  int status = -1;
-  std::string errors;
-};
-
-Outcome run_cli(const TemporaryDirectory& dir, const std::vector<std::string>& args) {
-  std::string command = "'" HARDPACK_CLI "'";
-  for (const std::string& a : args) command += " '" + a + "'";
-  const fs::path errors = dir / "stderr.txt";
-  command += " > /dev/null 2> '" + errors.string() + "'";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(errors)};
-}
+using hardpack::testing::read_text;
+using hardpack::testing::run_cli;
 
 fs::path write_packing(const TemporaryDirectory& dir, const std::string& name, const Packing& packing) {
   const fs::path path = dir / name;
@@ -77,7 +56,7 @@ json analyze(const TemporaryDirectory& dir, const fs::path& packing, std::vector
   fs::remove(output);
   std::vector<std::string> args{"analyze", packing.string(), "-o", output.string(), "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
-  const Outcome outcome = run_cli(dir, args);
+  const hardpack::testing::CliOutcome outcome = run_cli(dir, args);
   CAPTURE(outcome.errors);
   REQUIRE(outcome.status == 0);
   return json::parse(read_text(output));
@@ -280,7 +259,7 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
   std::ofstream(scene) << R"({"dimension": 3, "particles": {"count": 300, "distribution": {"type": "bidisperse"}},
     "protocol": {"type": "ls", "growth_rate": 0.03, "stop": {"reduced_pressure": 1e9}, "finish": "none"}, "seed": 3})";
   const fs::path packing_path = dir / "packing.json";
-  const Outcome generated = run_cli(dir, {"generate", scene.string(), "-o", packing_path.string(), "--quiet"});
+  const hardpack::testing::CliOutcome generated = run_cli(dir, {"generate", scene.string(), "-o", packing_path.string(), "--quiet"});
   CAPTURE(generated.errors);
   REQUIRE(generated.status == 0);
   const Packing packing = hardpack::load_packing(packing_path.string());
@@ -403,19 +382,19 @@ TEST_CASE("bad input: exit 2 naming the problem; overlaps and small N warn and s
   };
   for (const Bad& bad : cases) {
     CAPTURE(bad.name);
-    const Outcome outcome = run_cli(dir, {"analyze", bad.path, "-o", (dir / "out.json").string()});
+    const hardpack::testing::CliOutcome outcome = run_cli(dir, {"analyze", bad.path, "-o", (dir / "out.json").string()});
     CAPTURE(outcome.errors);
     CHECK(outcome.status == 2);
     CHECK(outcome.errors.find(bad.named) != std::string::npos);
     CHECK(!fs::exists(dir / "out.json"));
   }
-  const Outcome unknown = run_cli(dir, {"analyze", cases[0].path, "--only", "contacts,voronio"});
+  const hardpack::testing::CliOutcome unknown = run_cli(dir, {"analyze", cases[0].path, "--only", "contacts,voronio"});
   CHECK(unknown.status == 2);
   CHECK(unknown.errors.find("voronio") != std::string::npos);
   for (const std::vector<std::string>& option : std::vector<std::vector<std::string>>{
            {"--triclinic-corners", "some"}, {"--triclinic-tolerance", "-0.1"}, {"--k-gamma-minimum", "least"},
            {"--free-volume-directions", "0"}}) {
-    const Outcome rejected = run_cli(dir, {"analyze", cases[0].path, option[0], option[1]});
+    const hardpack::testing::CliOutcome rejected = run_cli(dir, {"analyze", cases[0].path, option[0], option[1]});
     CHECK(rejected.status == 2);
     CHECK(rejected.errors.find(option[0]) != std::string::npos);
   }
@@ -423,7 +402,7 @@ TEST_CASE("bad input: exit 2 naming the problem; overlaps and small N warn and s
   // Two disks overlapping by 10 % of their contact distance: analysed, with a warning saying how much.
   const std::string overlapping =
       write_text("overlap.json", "{" + box + R"(, "particles": {"positions": [[1, 1], [1.9, 1]], "radii": [0.5, 0.5]}})");
-  const Outcome warned = run_cli(dir, {"analyze", overlapping, "-o", (dir / "out.json").string()});
+  const hardpack::testing::CliOutcome warned = run_cli(dir, {"analyze", overlapping, "-o", (dir / "out.json").string()});
   CHECK(warned.status == 0);
   CHECK(warned.errors.find("1 pairs overlap") != std::string::npos);
   CHECK(warned.errors.find("by 0.1 of r_i + r_j") != std::string::npos);

@@ -294,7 +294,7 @@ LsResult interrupted_and_resumed(const Scene& scene, std::uint64_t windows) {
   REQUIRE(stopped.checkpoint.windows < windows + hardpack::ls_windows_per_checkpoint);
   REQUIRE(stopped.checkpoint.windows % hardpack::ls_windows_per_checkpoint == 0);
   const LsCheckpoint checkpoint =
-      hardpack::checkpoint_from_json(json::parse(hardpack::checkpoint_to_json(stopped.checkpoint).dump()));
+      hardpack::checkpoint_from_json(json::parse(hardpack::checkpoint_to_json(stopped.checkpoint).dump()), scene);
   LsControl resume;
   resume.resume = &checkpoint;
   return run_ls(scene, resume);

@@ -366,12 +366,4 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LsCheckpoint, stage, positions, velocities, s
 
 nlohmann::json checkpoint_to_json(const LsCheckpoint& checkpoint) { return checkpoint; }
 
-LsCheckpoint checkpoint_from_json(const nlohmann::json& document) {
-  try {
-    return document.get<LsCheckpoint>();
-  } catch (const nlohmann::json::exception& e) {
-    throw ValidationError(std::string("checkpoint: ") + e.what());
-  }
-}
-
 }  // namespace hardpack

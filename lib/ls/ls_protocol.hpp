@@ -49,7 +49,16 @@ struct LsCheckpoint {
 };
 
 nlohmann::json checkpoint_to_json(const LsCheckpoint& checkpoint);
-LsCheckpoint checkpoint_from_json(const nlohmann::json& document);
+
+// Reads a checkpoint's state (its "state" member) for the scene it was written with, validated as
+// strictly as the scene: every key present and no other; stage "start", then "compress" when the scene
+// grows or "equilibrate"/"measure" when it does not; N * d positions, each in [0, L) of its axis, and
+// N * d finite velocities; scale in (0, 1) during the start and >= 1 after it, with no pair overlapping
+// at radii relative radius * scale beyond round-off (relative gap >= -1e-10, by a cell search);
+// times, pressure and the NVE accumulators finite and >= 0; integer counters with
+// stage_collisions <= collisions <= events and windows a multiple of ls_windows_per_checkpoint (the only
+// windows that write checkpoints). Throws ValidationError naming the key, e.g. "state.positions[12]".
+LsCheckpoint checkpoint_from_json(const nlohmann::json& state, const Scene& scene);
 
 struct LsControl {
   std::function<void(const LsProgress&)> progress;   // called after every window

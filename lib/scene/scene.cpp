@@ -19,11 +19,13 @@
 
 #include "core/geometry.hpp"
 #include "core/random.hpp"
+#include "scene/json_fields.hpp"
 
 namespace hardpack {
 namespace {
 
 using nlohmann::json;
+using namespace json_fields;
 
 // Initial packing fractions stay in the fluid, below freezing in 3D (0.494) and below the
 // liquid-hexatic coexistence in 2D (0.700), so that the start is a disordered equilibrium state.
@@ -46,139 +48,9 @@ constexpr std::pair<std::string_view, QueueKind> queue_names[] = {{"calendar", Q
                                                                   {"heap", QueueKind::heap}};
 
 template <class Names>
-using NamedEnum = std::remove_cvref_t<decltype(std::begin(std::declval<Names&>())->second)>;
-
-template <class Names>
 std::string_view name_of(NamedEnum<Names> value, const Names& names) {
   return std::ranges::find_if(names, [&](const auto& entry) { return entry.second == value; })->first;
 }
-
-template <class Range, class Format>
-std::string join(const Range& items, Format format) {
-  std::string joined;
-  for (const auto& item : items) joined += (joined.empty() ? "" : ", ") + format(item);
-  return joined;
-}
-
-[[noreturn]] void fail(const std::string& path, const std::string& expected, const json& value) {
-  throw ValidationError(path + ": " + expected + ", got " + value.dump());
-}
-
-std::string format_bound(double x) {
-  std::ostringstream text;
-  text << x;
-  return text.str();
-}
-
-// A range of accepted numbers, worded as in the error messages.
-struct Interval {
-  double low = -std::numeric_limits<double>::infinity();
-  bool low_open = false;
-  double high = std::numeric_limits<double>::infinity();
-  bool high_open = false;
-
-  bool contains(double x) const { return (low_open ? x > low : x >= low) && (high_open ? x < high : x <= high); }
-  std::string describe() const {
-    if (std::isinf(high)) return (low_open ? "> " : ">= ") + format_bound(low);
-    return std::string("in ") + (low_open ? "(" : "[") + format_bound(low) + ", " + format_bound(high) +
-           (high_open ? ")" : "]");
-  }
-};
-
-Interval above(double low) { return {.low = low, .low_open = true}; }
-Interval at_least(double low) { return {.low = low}; }
-Interval open_interval(double low, double high) {
-  return {.low = low, .low_open = true, .high = high, .high_open = true};
-}
-
-double read_number(const json& value, const std::string& path, const Interval& range) {
-  if (!value.is_number()) fail(path, "must be a number", value);
-  const double x = value.get<double>();
-  if (!std::isfinite(x)) fail(path, "must be a finite number", value);
-  if (!range.contains(x)) fail(path, "must be " + range.describe(), value);
-  return x;
-}
-
-// Integers may be written as 2 or 2.0, as JSON Schema's "integer" allows.
-std::uint64_t read_integer(const json& value, const std::string& path, std::uint64_t minimum) {
-  const auto accept = [&](std::uint64_t x) {
-    if (x < minimum) fail(path, "must be an integer >= " + std::to_string(minimum), value);
-    return x;
-  };
-  if (value.is_number_unsigned()) return accept(value.get<std::uint64_t>());
-  if (value.is_number_integer() && value.get<std::int64_t>() >= 0)
-    return accept(static_cast<std::uint64_t>(value.get<std::int64_t>()));
-  if (value.is_number_float()) {
-    const double x = value.get<double>();
-    constexpr double two_to_64 = 18446744073709551616.0;
-    if (x >= 0 && x < two_to_64 && x == std::trunc(x)) return accept(static_cast<std::uint64_t>(x));
-  }
-  fail(path, "must be an integer >= " + std::to_string(minimum), value);
-}
-
-template <class Names>
-NamedEnum<Names> read_name(const json& value, const std::string& path, const Names& names) {
-  for (const auto& [name, kind] : names)
-    if (value.is_string() && value.get<std::string>() == name) return kind;
-  fail(path, "must be one of " + join(names, [](const auto& entry) { return json(entry.first).dump(); }), value);
-}
-
-// One JSON object of the scene with its key path; every error names the member's full path.
-class ObjectReader {
- public:
-  ObjectReader(const json& value, std::string path) : object_(value), path_(std::move(path)) {
-    if (!object_.is_object()) fail(path_.empty() ? "scene" : path_, "must be an object", object_);
-  }
-
-  // Unknown keys are errors: a misspelt key must not silently fall back to a default.
-  void allow_only(std::initializer_list<std::string_view> known) const {
-    for (const auto& [key, value] : object_.items()) {
-      if (std::ranges::find(known, key) != known.end()) continue;
-      throw ValidationError(path_of(key) + ": unknown key, expected one of " +
-                            join(known, [](std::string_view name) { return std::string(name); }));
-    }
-  }
-
-  std::string path_of(std::string_view key) const {
-    return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
-  }
-  const json* find(std::string_view key) const {
-    const auto member = object_.find(key);
-    return member == object_.end() ? nullptr : &*member;
-  }
-  const json& required(std::string_view key) const {
-    if (const json* value = find(key)) return *value;
-    throw ValidationError(path_of(key) + ": required");
-  }
-  ObjectReader object(std::string_view key) const { return {required(key), path_of(key)}; }
-  // An absent object reads as {}, so that its defaults come from one place.
-  ObjectReader object_or_empty(std::string_view key) const {
-    static const json empty = json::object();
-    const json* value = find(key);
-    return {value ? *value : empty, path_of(key)};
-  }
-
-  std::optional<double> number(std::string_view key, const Interval& range) const {
-    return read(key, [&](const json& v, const std::string& p) { return read_number(v, p, range); });
-  }
-  std::optional<std::uint64_t> integer(std::string_view key, std::uint64_t minimum) const {
-    return read(key, [&](const json& v, const std::string& p) { return read_integer(v, p, minimum); });
-  }
-  template <class Names>
-  std::optional<NamedEnum<Names>> name(std::string_view key, const Names& names) const {
-    return read(key, [&](const json& v, const std::string& p) { return read_name(v, p, names); });
-  }
-
- private:
-  template <class Read>
-  auto read(std::string_view key, Read read_value) const -> std::optional<decltype(read_value(json(), ""))> {
-    if (const json* value = find(key)) return read_value(*value, path_of(key));
-    return std::nullopt;
-  }
-
-  const json& object_;
-  std::string path_;
-};
 
 std::vector<double> read_positive_array(const json& value, const std::string& path) {
   if (!value.is_array()) fail(path, "must be an array of numbers > 0", value);

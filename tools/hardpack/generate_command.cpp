@@ -14,6 +14,7 @@
 #include "mc/run_mc_growth.hpp"
 #include "progress_line.hpp"
 #include "provenance.hpp"
+#include "scene/json_fields.hpp"
 #include "scene/scene.hpp"
 
 namespace hardpack::cli {
@@ -116,6 +117,30 @@ int generate_mc(const Scene& scene, const GenerateOptions& options) {
   return 0;
 }
 
+// A checkpoint file's scene and state, validated as strictly as a scene (ls/ls_protocol.hpp); every
+// error names the file and the key.
+LsCheckpoint read_checkpoint(const nlohmann::json& document, const std::string& path, Scene& scene) {
+  try {
+    const json_fields::ObjectReader root(document, "");
+    root.allow_only({"format", "version", "scene", "state"});
+    const nlohmann::json& format = root.required("format");
+    if (format != "hardpack-checkpoint") json_fields::fail("format", "must be \"hardpack-checkpoint\"", format);
+    const nlohmann::json& version = root.required("version");
+    if (version != 1) json_fields::fail("version", "must be 1", version);
+    if (!root.required("scene").is_object()) json_fields::fail("scene", "must be an object", root.required("scene"));
+    try {
+      scene = parse_scene(root.required("scene"));
+    } catch (const ValidationError& error) {
+      throw ValidationError(std::string("scene.") + error.what());
+    }
+    if (scene.protocol != Scene::ProtocolKind::ls)
+      throw ValidationError("scene.protocol.type: checkpoints exist for the ls protocol only");
+    return checkpoint_from_json(root.required("state"), scene);
+  } catch (const ValidationError& error) {
+    throw ValidationError(path + ": " + error.what());
+  }
+}
+
 }  // namespace
 
 int generate(const Arguments& args) {
@@ -124,19 +149,13 @@ int generate(const Arguments& args) {
   std::optional<LsCheckpoint> resume;
   if (!options.resume_path.empty()) {
     const nlohmann::json document = load_json(options.resume_path);
-    if (document.value("format", "") != "hardpack-checkpoint")
-      throw ValidationError(options.resume_path + ": format: must be \"hardpack-checkpoint\"");
-    scene = parse_scene(document.at("scene"));
-    resume = checkpoint_from_json(document.at("state"));
+    resume = read_checkpoint(document, options.resume_path, scene);
     if (!options.scene_path.empty() && scene_to_json(load_scene(options.scene_path)) != document.at("scene"))
       throw ValidationError(options.scene_path + ": differs from the scene of checkpoint " + options.resume_path);
   } else {
     scene = load_scene(options.scene_path);
   }
-  if (scene.protocol == Scene::ProtocolKind::mc) {
-    if (resume) throw ValidationError("--resume: checkpoints exist for the ls protocol only");
-    return generate_mc(scene, options);
-  }
+  if (scene.protocol == Scene::ProtocolKind::mc) return generate_mc(scene, options);
 
   const RunClock clock;
   ProgressLine line(options.quiet);
