@@ -49,7 +49,16 @@ struct LsCheckpoint {
 };
 
 nlohmann::json checkpoint_to_json(const LsCheckpoint& checkpoint);
-LsCheckpoint checkpoint_from_json(const nlohmann::json& document);
+
+// Reads a checkpoint's state (its "state" member) for the scene it was written with, validated as
+// strictly as the scene: every key present and no other; stage "start", then "compress" when the scene
+// grows or "equilibrate"/"measure" when it does not; N * d positions, each in [0, L) of its axis, and
+// N * d finite velocities; scale in (0, 1) during the start and >= 1 after it, with no pair overlapping
+// at radii relative radius * scale beyond round-off (relative gap >= -1e-10, by a cell search);
+// times, pressure and the NVE accumulators finite and >= 0; integer counters with
+// stage_collisions <= collisions <= events and windows a multiple of ls_windows_per_checkpoint (the only
+// windows that write checkpoints). Throws ValidationError naming the key, e.g. "state.positions[12]".
+LsCheckpoint checkpoint_from_json(const nlohmann::json& state, const Scene& scene);
 
 struct LsControl {
   std::function<void(const LsProgress&)> progress;   // called after every window
@@ -59,7 +68,8 @@ struct LsControl {
 
 struct LsResult {
   Packing packing;
-  double reduced_pressure = 0;   // of the last window (NVE: over the whole measurement)
+  double reduced_pressure = 0;   // of the last window (NVE: over the whole measurement); NaN (JSON null)
+                                 // when the stop was met at the start, before any window measured it
   double packing_fraction = 0;
   std::uint64_t collisions = 0;
   std::uint64_t events = 0;
@@ -67,7 +77,8 @@ struct LsResult {
   double measured_time = 0;      // NVE: length of the measurement
   double collision_rate = 0;     // NVE: collisions per particle per unit time during the measurement
   double kinetic_temperature = 0;
-  std::string stop_reason;       // "reduced_pressure", "packing_fraction", "collisions", "time", "interrupted"
+  std::string stop_reason;       // "reduced_pressure", "packing_fraction", "collisions", "time", "interrupted",
+                                 // or "packing_fraction_at_start" (the start reached stop.packing_fraction)
   std::string finish;            // the jamming finish used
   double contact_tolerance = 0;  // relative gap below which a pair of the packing is a contact
   // The linear-programming finish, when it ran (see jamming/sequential_lp_jamming.hpp).
