@@ -26,6 +26,7 @@
 
 using hardpack::CalendarQueue;
 using hardpack::EventDrivenMD;
+using hardpack::effect_event_kind;
 using hardpack::EventKind;
 using hardpack::FixedSize;
 using hardpack::HeapQueue;
@@ -312,7 +313,7 @@ Fluid<Dim> grow_fluid(const Scene& scene, double packing_fraction, double shell 
     md.synchronise_all();
     fluid.x = md.positions();
     fluid.v = md.velocities();
-    scale = md.growth().scale(md.now());
+    scale = md.scale();
     if (scale >= 1 - 1e-12) scale = 1;
     rescale_to_unit_temperature(fluid.v);
   }
@@ -438,6 +439,72 @@ TEST_CASE_TEMPLATE("NVE: kinetic energy and momentum conserved to 1e-10 over 1e6
 }
 
 // ---------------------------------------------------------------------------------------------------
+// The extension point: an effect defined here alone
+
+// Every particle's velocity reverses at `time`, as an effect with an event of its own. Elastic
+// hard-sphere dynamics is time-reversible, so a fluid run to twice that time comes back to its
+// initial positions with reversed velocities, up to round-off amplified by the collisions on the way.
+// It does only if the engine predicts every particle's reversal, takes it in time order with the
+// collisions, dispatches it to this effect and makes the partners' pending collisions stale (one kept
+// would collide with the former velocity and break the reversal).
+template <int Dim>
+struct VelocityReversal {
+  double time = 0;
+  std::vector<std::uint8_t> reversed;  // by the caller's particle index
+  std::uint64_t executed = 0;
+
+  double predict(std::uint32_t index, const Vec<Dim>& /*x*/, const Vec<Dim>& /*v*/, double /*now*/, double /*radius*/,
+                 double /*radius_rate*/) const {
+    return reversed[index] ? never : time;
+  }
+  void execute(std::uint32_t index, Vec<Dim>& /*x*/, Vec<Dim>& v, double /*now*/, double /*radius*/) {
+    v = -v;
+    reversed[index] = 1;
+    ++executed;
+  }
+};
+
+TEST_CASE("an effect through the extension point: velocities reversed at t bring a fluid back at 2t") {
+  constexpr std::size_t n = 200;
+  constexpr double reversal_time = 1.0;  // ~5 collisions per particle before, as many after
+  const Fluid<3> fluid = grow_fluid<3>(scene_of<3>(n, {}, 13), 0.3);
+  EventDrivenMD<3, FixedSize, CalendarQueue, VelocityReversal<3>> md(
+      fluid.box, fluid.radii, 0.15, VelocityReversal<3>{reversal_time, std::vector<std::uint8_t>(n, 0)});
+  md.restart(fluid.x, fluid.v, FixedSize{1.0});
+  std::uint64_t reversals = 0, mistimed = 0, collisions_before = 0;
+  for (std::uint64_t events = 0; events < 10'000'000; ++events) {  // bounded: a runaway fails, not hangs
+    const hardpack::ProcessedEvent event = md.step(2 * reversal_time);
+    if (event.kind == EventKind::none) break;
+    if (event.kind == effect_event_kind(0)) {
+      ++reversals;
+      mistimed += event.time != reversal_time;
+      collisions_before = md.collisions();
+    }
+  }
+  CHECK(md.now() == 2 * reversal_time);
+  CHECK(reversals == n);
+  CHECK(md.effect<0>().executed == n);
+  CHECK(mistimed == 0);
+  const std::uint64_t collisions_after = md.collisions() - collisions_before;
+  CHECK(collisions_before > 3 * n);
+  CHECK(collisions_after > 3 * n);
+  const auto x = md.positions();
+  const auto v = md.velocities();
+  double position_error = 0, velocity_error = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      position_error = std::max(position_error,
+                                std::fabs(hardpack::testing::nearest_separation(x[i][k] - fluid.x[i][k], fluid.box[k])));
+      velocity_error = std::max(velocity_error, std::fabs(v[i][k] + fluid.v[i][k]));
+    }
+  MESSAGE("collisions " << collisions_before << " before the reversal, " << collisions_after << " after; largest "
+                        << "position error " << position_error << ", velocity error " << velocity_error);
+  CHECK(position_error < 1e-8);
+  CHECK(velocity_error < 1e-8);
+  CHECK(std::fabs(md.kinetic_energy() - kinetic_energy(fluid.v)) / kinetic_energy(fluid.v) < 1e-12);
+}
+
+// ---------------------------------------------------------------------------------------------------
 // No overlap at any event of an LS compression to p = 1e12
 
 struct CompressionRecord {
@@ -487,8 +554,8 @@ CompressionRecord compress_checking_every_event(const Fluid<Dim>& fluid, double 
     md.synchronise_all();
     x = md.positions();
     v = md.velocities();
-    scale = md.growth().scale(md.now());
-    record.pressure = 1 + md.virial_sum() / (2 * md.kinetic_energy_integral());
+    scale = md.scale();
+    record.pressure = md.reduced_pressure();
     rescale_to_unit_temperature(v);
   }
   record.collisions = md.collisions();

@@ -1,28 +1,42 @@
 #pragma once
-// Effects are compile-time policies of the event-driven engine: a run instantiates the engine with
-// exactly the effects its scene declares, so the event loop carries no branch for an absent one.
-// Every radius is r_i(t) = relative_radius_i * scale(t). Further effects (hard walls, gravity,
-// restitution) join as policies of the same shape and a template parameter of EventDrivenMD.
+// Effects are compile-time policies of the event-driven engine, EventDrivenMD<Dim, Size, Queue,
+// Effects...>: a run instantiates the engine with exactly the effects its scene declares, so the
+// event loop carries no branch, no member and no memory for an absent one (docs/engine.md).
+//
+// The size policy, one per engine. Every radius is r_i(t) = relative_radius_i * scale(t), with
+//   double scale(double time) const;   double scale_rate() const;   (d scale / dt, constant)
+// Times are those of the engine, re-based to 0 at every restart, so the protocol passes a new policy
+// (the scale reached) with each restart.
+//
+// Further effects (the pack Effects..., empty today) give single particles events of their own: a
+// wall contact, a gravity exit. An effect E provides, for a particle at the current time (its
+// position x and velocity v are at `now`; `index` is the caller's particle index, so that per-particle
+// state of the effect needs no re-ordering):
+//   double predict(std::uint32_t index, const Vec<Dim>& x, const Vec<Dim>& v, double now,
+//                  double radius, double radius_rate) const;
+//       the absolute time of the particle's next event of this effect, `never` if none;
+//   void execute(std::uint32_t index, Vec<Dim>& x, Vec<Dim>& v, double now, double radius);
+//       the event itself: the new velocity (and the effect's own bookkeeping, e.g. a wall virial).
+// The engine does the rest: it takes the earliest of the ball exit, the effects' events and the
+// collisions as the particle's one event, dispatches an effect's event to that effect's execute(),
+// tracks the kinetic-energy change, makes pending collisions with the particle stale and re-predicts
+// it. The event is reported as EventKind first_effect + the effect's position in the pack.
 
 namespace hardpack {
 
-// Particles keep their size: sigma_rate folds to the constant 0 and the growth terms vanish.
+// Particles keep their size: the growth terms fold to the constant 0.
 struct FixedSize {
-  static constexpr bool grows = false;
   double scale0 = 1.0;
   double scale(double /*time*/) const { return scale0; }
   static constexpr double scale_rate() { return 0.0; }
-  void rebase(double /*time*/) {}
 };
 
 // Lubachevsky–Stillinger growth: the scale factor grows linearly in time.
 struct LinearGrowth {
-  static constexpr bool grows = true;
-  double scale0 = 1.0;  // scale at time 0 (times are re-based)
+  double scale0 = 1.0;  // scale at time 0
   double rate = 0.0;    // d scale / dt
   double scale(double time) const { return scale0 + rate * time; }
   double scale_rate() const { return rate; }
-  void rebase(double time) { scale0 = scale(time); }
 };
 
 }  // namespace hardpack

@@ -1,12 +1,14 @@
 #pragma once
-// The event-driven MD engine for hard disks and spheres: D dimensions, the effects as compile-time
-// policies (effects.hpp), the event queue as a template parameter (calendar_queue.hpp, heap_queue.hpp).
+// The event-driven MD engine for hard disks and spheres: D dimensions, the size policy and further
+// effects as compile-time policies (effects.hpp), the event queue as a template parameter
+// (calendar_queue.hpp, heap_queue.hpp). docs/engine.md describes the whole.
 //
-// One pending event per particle (Smallenburg 2022): its earliest predicted collision, or its exit from
-// its neighbour-list ball. A collision whose partner has collided since is stale, detected by the
-// partner's collision counter, and simply re-predicted. Particles are advanced lazily: each keeps the
-// time its position refers to. Prediction (collision_prediction.hpp), the queue and execution (here,
-// with collision_rule.hpp) stay separate.
+// One pending event per particle (Smallenburg 2022): its earliest predicted collision, its exit from
+// its neighbour-list ball, or an effect's event. A collision whose partner's velocity has changed since
+// is stale, detected by the partner's collision counter, and simply re-predicted. Particles are
+// advanced lazily: each keeps the time its position refers to. Prediction (collision_prediction.hpp,
+// the effects' predict()), the queue and execution (here, with collision_rule.hpp and the effects'
+// execute()) stay separate.
 //
 // The protocol drives the engine in windows: run() until a collision budget or a time, then
 // restart() re-bases time to 0 and rebuilds lists and events from the particles' state alone, so a
@@ -14,6 +16,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -23,13 +26,22 @@
 #include "edmd/collision_rule.hpp"
 #include "edmd/effects.hpp"
 #include "edmd/neighbour_list.hpp"
+#include "edmd/reduced_pressure.hpp"
 
 namespace hardpack {
 
 // Up to this many particles the queue keeps every event in one bucket (see predict_all).
 inline constexpr std::size_t single_bucket_particles = 32;
 
-enum class EventKind : std::uint8_t { collision, stale, shell_exit, none };
+// What step() did. A pending event is a collision, a shell (ball) exit or an effect's event; stale is a
+// collision whose partner's velocity changed since it was predicted (the particle is re-predicted,
+// nothing else happens), none the time limit reached first. Effect k of the engine's pack reports
+// first_effect + k, so an effect brings its own kind without a change here.
+enum class EventKind : std::uint8_t { collision, stale, shell_exit, none, first_effect };
+
+constexpr EventKind effect_event_kind(std::size_t effect) {
+  return static_cast<EventKind>(static_cast<std::size_t>(EventKind::first_effect) + effect);
+}
 
 struct ProcessedEvent {
   EventKind kind = EventKind::none;
@@ -37,14 +49,14 @@ struct ProcessedEvent {
   double time = 0;
 };
 
-template <int Dim, class Growth, class Queue>
+template <int Dim, class Size, class Queue, class... Effects>
 class EventDrivenMD {
  public:
   using Vector = Vec<Dim>;
   static constexpr std::uint32_t no_partner = std::numeric_limits<std::uint32_t>::max();
 
-  EventDrivenMD(const Vector& box, std::vector<double> relative_radii, double shell)
-      : box_(box), shell_(shell) {
+  EventDrivenMD(const Vector& box, std::vector<double> relative_radii, double shell, Effects... effects)
+      : box_(box), shell_(shell), effects_(std::move(effects)...) {
     const std::size_t n = relative_radii.size();
     particles_.resize(n);
     for (std::size_t i = 0; i < n; ++i) particles_[i].r = relative_radii[i];
@@ -66,8 +78,8 @@ class EventDrivenMD {
   // Sets the state at time 0 (positions anywhere: they are wrapped) and predicts every event.
   // Particles are stored in the order of a coarse spatial grid, so that neighbours sit close in memory
   // (large N is otherwise limited by cache misses); every public index is the caller's own.
-  void restart(const std::vector<Vector>& positions, const std::vector<Vector>& velocities, const Growth& growth) {
-    growth_ = growth;
+  void restart(const std::vector<Vector>& positions, const std::vector<Vector>& velocities, const Size& size) {
+    size_ = size;
     now_ = 0;
     const std::size_t n = particles_.size();
     order_spatially(positions);
@@ -79,23 +91,23 @@ class EventDrivenMD {
       particles_[k].v = velocities[e];
       particles_[k].t = 0;
       centres[k] = particles_[k].x;
-      radii_now[k] = particles_[k].r * growth_.scale(0);
+      radii_now[k] = particles_[k].r * size_.scale(0);
     }
     counters_.assign(n, 0);
     neighbours_.build(centres, radii_now);
     predict_all();
   }
 
-  // Continues from the current positions with new velocities and effects: time re-based to 0, the
+  // Continues from the current positions with new velocities and size policy: time re-based to 0, the
   // neighbour lists kept (their balls are fixed in space), every event re-predicted. Cheaper than
   // restart(); the protocol restarts from scratch only at checkpoint windows.
-  void continue_with(const std::vector<Vector>& velocities, const Growth& growth) {
+  void continue_with(const std::vector<Vector>& velocities, const Size& size) {
     synchronise_all();
     for (std::size_t k = 0; k < particles_.size(); ++k) {
       particles_[k].v = velocities[external_of_[k]];
       particles_[k].t = 0;
     }
-    growth_ = growth;
+    size_ = size;
     now_ = 0;
     predict_all();
   }
@@ -109,8 +121,14 @@ class EventDrivenMD {
       return {EventKind::none, 0, 0, time_limit};
     }
     advance_clock(t);
-    Event& e = events_[i];
-    if (e.partner == no_partner) {
+    const Event& e = events_[i];
+    if (e.partner == no_partner) {  // an event of the particle alone
+      if constexpr (sizeof...(Effects) > 0) {
+        if (const std::uint32_t source = e.counter_or_source; source != 0) {
+          execute_effect_event(i, source - 1);
+          return {effect_event_kind(source - 1), external_of_[i], external_of_[i], t};
+        }
+      }
       exit_ball(i);
       return {EventKind::shell_exit, external_of_[i], external_of_[i], t};
     }
@@ -120,7 +138,7 @@ class EventDrivenMD {
     __builtin_prefetch(&particles_[j]);
     __builtin_prefetch(neighbours_.neighbours(j).data());
     __builtin_prefetch(neighbours_.neighbours(i).data());
-    if (counters_[j] != e.partner_counter) {
+    if (counters_[j] != e.counter_or_source) {
       synchronise(i);
       queue_.update(i, predict(i));
       return {EventKind::stale, external_of_[i], external_of_[j], t};
@@ -145,7 +163,7 @@ class EventDrivenMD {
   std::vector<Vector> positions() const {  // at the current time, wrapped into the box
     std::vector<Vector> out(particles_.size());
     for (std::size_t k = 0; k < particles_.size(); ++k) {
-      const Vector x = particles_[k].x + particles_[k].v * (now_ - particles_[k].t);
+      const Vector x = position_now(particles_[k]);
       for (int d = 0; d < Dim; ++d) out[external_of_[k]][d] = wrap_into_box(x[d], box_[d]);
     }
     return out;
@@ -155,15 +173,15 @@ class EventDrivenMD {
     for (std::size_t k = 0; k < particles_.size(); ++k) out[external_of_[k]] = particles_[k].v;
     return out;
   }
-  Vector position_at_now(std::uint32_t i) const {
-    const Particle& p = particles_[internal_of_[i]];
-    return p.x + p.v * (now_ - p.t);
-  }
+  Vector position_at_now(std::uint32_t i) const { return position_now(particles_[internal_of_[i]]); }
   const Vector& velocity(std::uint32_t i) const { return particles_[internal_of_[i]].v; }
 
   double now() const { return now_; }
-  const Growth& growth() const { return growth_; }
-  double radius(std::uint32_t i) const { return particles_[internal_of_[i]].r * growth_.scale(now_); }
+  double scale() const { return size_.scale(now_); }  // the radius scale now
+  double radius(std::uint32_t i) const { return particles_[internal_of_[i]].r * size_.scale(now_); }
+  // Effect k of the pack, e.g. to read its bookkeeping.
+  template <std::size_t K>
+  const auto& effect() const { return std::get<K>(effects_); }
   const Vector& box() const { return box_; }
   std::size_t size() const { return particles_.size(); }
   std::uint64_t collisions() const { return collisions_; }
@@ -173,11 +191,12 @@ class EventDrivenMD {
   double virial_sum() const { return virial_sum_; }
   // Integral of the kinetic energy over time since the last reset_measurements().
   double kinetic_energy_integral() const { return kinetic_energy_integral_; }
+  // Over the time since the last reset_measurements() (reduced_pressure.hpp).
+  double reduced_pressure() const { return hardpack::reduced_pressure(virial_sum_, kinetic_energy_integral_); }
   void reset_measurements() {
     virial_sum_ = 0;
     kinetic_energy_integral_ = 0;
   }
-  std::size_t neighbour_capacity() const { return neighbours_.capacity(); }
   std::size_t bytes() const {
     return particles_.size() * (sizeof(Particle) + sizeof(Event) + 3 * sizeof(std::uint32_t)) +
            neighbours_.bytes() + queue_.bytes();
@@ -189,11 +208,14 @@ class EventDrivenMD {
     Vector x;     // position at time t
     Vector v;
     double t = 0;
-    double r = 0;  // relative radius: the radius is r * growth scale
+    double r = 0;  // relative radius: the radius is r * the size policy's scale
   };
+  // A particle's one pending event, in 8 bytes (memory per particle matters).
   struct Event {
-    std::uint32_t partner = no_partner;  // neighbour-list entry (index and image) or no_partner: ball exit
-    std::uint32_t partner_counter = 0;
+    std::uint32_t partner = no_partner;  // a collision's neighbour-list entry (index and image), or none
+    // With a partner: its collision counter when predicted (another one now: stale). Without: which
+    // event of the particle alone, 0 its shell exit, k + 1 effect k's.
+    std::uint32_t counter_or_source = 0;
   };
 
   // Re-orders the internal storage by cells about one diameter wide (ties by the caller's index), and
@@ -256,9 +278,12 @@ class EventDrivenMD {
     ++events_processed_;
   }
 
+  // Free flight: the position at the current time of a particle whose state refers to time p.t.
+  Vector position_now(const Particle& p) const { return p.x + p.v * (now_ - p.t); }
+
   void synchronise(std::uint32_t i) {
     Particle& p = particles_[i];
-    p.x += p.v * (now_ - p.t);
+    p.x = position_now(p);
     p.t = now_;
   }
 
@@ -272,17 +297,19 @@ class EventDrivenMD {
   // Earliest event of particle i (already synchronised to now): stores it and returns its time.
   double predict(std::uint32_t i) {
     const Particle& pi = particles_[i];
-    const double scale = growth_.scale(now_);
-    const double rate = growth_.scale_rate();
+    const double scale = size_.scale(now_);
+    const double rate = size_.scale_rate();
     const double ri = pi.r;
     double best = now_ + predict_shell_exit<Dim>(pi.x - neighbours_.centre(i), pi.v,
                                                  neighbours_.ball_radius(i) - ri * scale, ri * rate);
+    std::uint32_t source = 0;  // of the particle's own event: the shell exit, unless an effect's comes first
+    if constexpr (sizeof...(Effects) > 0) predict_effect_events(i, ri * scale, ri * rate, best, source);
     std::uint32_t partner = no_partner;
     prefetch_neighbours(i);
     for (const std::uint32_t entry : neighbours_.neighbours(i)) {
       const std::uint32_t j = NeighbourList<Dim>::index_of(entry);
       const Particle& pj = particles_[j];
-      const Vector dx = pj.x + pj.v * (now_ - pj.t) + neighbours_.image_shift(NeighbourList<Dim>::image_of(entry)) - pi.x;
+      const Vector dx = position_now(pj) + neighbours_.image_shift(NeighbourList<Dim>::image_of(entry)) - pi.x;
       const double sum = ri + pj.r;
       const double t = now_ + predict_collision<Dim>(dx, pj.v - pi.v, sum * scale, sum * rate, best - now_);
       if (t < best) {
@@ -292,8 +319,34 @@ class EventDrivenMD {
     }
     Event& e = events_[i];
     e.partner = partner;
-    e.partner_counter = partner == no_partner ? 0 : counters_[NeighbourList<Dim>::index_of(partner)];
+    e.counter_or_source = partner == no_partner ? source : counters_[NeighbourList<Dim>::index_of(partner)];
     return best;
+  }
+
+  // Lowers `best` to the earliest effect event of particle i that precedes it, and sets `source`.
+  void predict_effect_events(std::uint32_t i, double radius, double radius_rate, double& best, std::uint32_t& source) const {
+    const Particle& p = particles_[i];
+    const auto consider = [&](double t, std::uint32_t from) {
+      if (t < best) {
+        best = t;
+        source = from;
+      }
+    };
+    [&]<std::size_t... K>(std::index_sequence<K...>) {
+      (consider(std::get<K>(effects_).predict(external_of_[i], p.x, p.v, now_, radius, radius_rate), K + 1), ...);
+    }(std::index_sequence_for<Effects...>{});
+  }
+
+  void execute_effect_event(std::uint32_t i, std::uint32_t effect) {
+    synchronise(i);
+    Particle& p = particles_[i];
+    const double twice_kinetic_before = p.v.squaredNorm();
+    [&]<std::size_t... K>(std::index_sequence<K...>) {
+      ((K == effect ? std::get<K>(effects_).execute(external_of_[i], p.x, p.v, now_, p.r * size_.scale(now_)) : void()), ...);
+    }(std::index_sequence_for<Effects...>{});
+    kinetic_energy_ += 0.5 * (p.v.squaredNorm() - twice_kinetic_before);
+    ++counters_[i];  // partners' pending collisions with i assumed its former velocity
+    queue_.update(i, predict(i));
   }
 
   void collide(std::uint32_t i, std::uint32_t j, std::uint32_t image) {
@@ -303,9 +356,9 @@ class EventDrivenMD {
     Particle& pj = particles_[j];
     const Vector dx = pj.x + neighbours_.image_shift(image) - pi.x;
     const double sum = pi.r + pj.r;
-    const double sigma_rate = sum * growth_.scale_rate();
+    const double sigma_rate = sum * size_.scale_rate();
     const double impulse = resolve_collision<Dim>(dx.normalized(), pi.v, pj.v, sigma_rate);
-    virial_sum_ += sum * growth_.scale(now_) * impulse;
+    virial_sum_ += sum * size_.scale(now_) * impulse;
     kinetic_energy_ += impulse * sigma_rate;  // exact energy change J a of the growth rule (0 without growth)
     ++counters_[i];
     ++counters_[j];
@@ -327,13 +380,14 @@ class EventDrivenMD {
     }
     // Partners' pending events refer to i through its old image: make them stale.
     if (wrapped) ++counters_[i];
-    neighbours_.rebuild(i, p.x, p.r * growth_.scale(now_));
+    neighbours_.rebuild(i, p.x, p.r * size_.scale(now_));
     queue_.update(i, predict(i));
   }
 
   Vector box_;
   double shell_;
-  Growth growth_{};
+  Size size_{};
+  [[no_unique_address]] std::tuple<Effects...> effects_;
   std::vector<Particle> particles_;
   std::vector<Event> events_;
   std::vector<std::uint32_t> counters_;

@@ -51,8 +51,6 @@ class NeighbourList {
   const Vec<Dim>& image_shift(std::uint32_t code) const { return shifts_[code]; }
   Vec<Dim> centre(std::uint32_t i) const { return centres_[i].template cast<double>(); }
   double ball_radius(std::uint32_t i) const { return ball_radii_[i]; }
-  double shell() const { return shell_; }
-  std::size_t capacity() const { return capacity_; }
   std::size_t bytes() const;
 
  private:

@@ -12,6 +12,7 @@
 #include "edmd/calendar_queue.hpp"
 #include "edmd/event_driven_md.hpp"
 #include "edmd/heap_queue.hpp"
+#include "edmd/reduced_pressure.hpp"
 #include "analysis/packing_metrics.hpp"
 #include "jamming/sequential_lp_jamming.hpp"
 #include "ls/jamming_finish.hpp"
@@ -155,7 +156,7 @@ class LsRun {
         state_.positions[i * Dim + k] = x[i][k];
         state_.velocities[i * Dim + k] = md.velocity(static_cast<std::uint32_t>(i))[k];
       }
-    state_.scale = md.growth().scale(md.now());
+    state_.scale = md.scale();
     state_.time += md.now();
     state_.stage_time += md.now();
     const std::uint64_t done = md.collisions() - collisions_before_;
@@ -167,7 +168,7 @@ class LsRun {
     last_virial_ = md.virial_sum();
     last_kinetic_integral_ = md.kinetic_energy_integral();
     engine_bytes_ = static_cast<double>(md.bytes());
-    return last_kinetic_integral_ > 0 ? 1.0 + last_virial_ / (2.0 * last_kinetic_integral_) : 1.0;
+    return md.reduced_pressure();
   }
 
   template <class Engine>
@@ -268,8 +269,7 @@ class LsRun {
     if (measuring) {
       state_.virial_sum += last_virial_;
       state_.kinetic_energy_integral += last_kinetic_integral_;
-      state_.reduced_pressure = state_.kinetic_energy_integral > 0
-                                    ? 1.0 + state_.virial_sum / (2.0 * state_.kinetic_energy_integral) : 1.0;
+      state_.reduced_pressure = reduced_pressure(state_.virial_sum, state_.kinetic_energy_integral);
     } else {
       state_.reduced_pressure = pressure;
     }

@@ -78,7 +78,7 @@ Timing time_nve(const Fluid& f, double collisions_per_particle, double min_colli
   Timing t;
   t.collisions_per_second = static_cast<double>(md.collisions() - before) / seconds;
   t.bytes_per_particle = static_cast<double>(md.bytes()) / static_cast<double>(f.x.size());
-  t.reduced_pressure = 1.0 + md.virial_sum() / (2.0 * md.kinetic_energy_integral());
+  t.reduced_pressure = md.reduced_pressure();
   return t;
 }
 
