@@ -11,6 +11,8 @@
 #include "analysis/contact_network.hpp"
 #include "analysis_output.hpp"
 #include "analysis_report.hpp"
+#include "certify/jamming_certificate.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
@@ -43,91 +45,91 @@ std::string section_names() {
   return names;
 }
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream stream(text);
-  for (std::string item; std::getline(stream, item, ',');)
-    if (!item.empty()) items.push_back(item);
-  return items;
-}
-
-double number_option(const std::string& text, const char* option) {
-  try {
-    std::size_t used = 0;
-    const double value = std::stod(text, &used);
-    if (used == text.size()) return value;
-  } catch (const std::exception&) {
-  }
-  throw ValidationError(std::string(option) + ": must be a number, got '" + text + "'");
-}
-
-long integer_option(const std::string& text, const char* option, long lowest, long highest) {
-  const double value = number_option(text, option);
-  if (value != static_cast<long>(value) || value < lowest || value > highest)
-    throw ValidationError(std::string(option) + ": must be an integer in [" + std::to_string(lowest) + ", " +
-                          std::to_string(highest) + "], got '" + text + "'");
-  return static_cast<long>(value);
-}
+bool selected(const AnalyzeOptions& options, const std::string& name);
 
 AnalyzeOptions parse(const Arguments& args) {
   AnalyzeOptions o;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&](const char* name) { return option_value(args, k, name); };
-    if (a == "-o" || a == "--output") o.output_path = value("-o");
-    else if (a == "--csv") o.csv_dir = value("--csv");
-    else if (a == "--plots") o.plots_dir = value("--plots");
-    else if (a == "--only") o.only = split_list(value("--only"));
-    else if (a == "--per-particle") o.per_particle = true;
-    else if (a == "--quiet" || a == "-q") o.quiet = true;
-    else if (a == "--gap-tolerance") {
-      o.gap_tolerance = number_option(value("--gap-tolerance"), "--gap-tolerance");
-      if (!(o.gap_tolerance > 0 && o.gap_tolerance < 1)) throw ValidationError("--gap-tolerance: must lie in (0, 1)");
-    } else if (a == "--nearest") o.nearest = static_cast<int>(integer_option(value("--nearest"), "--nearest", 1, 1000));
-    else if (a == "--degrees") {
-      o.degrees.clear();
-      for (const std::string& l : split_list(value("--degrees")))
-        o.degrees.push_back(static_cast<int>(integer_option(l, "--degrees", 2, 12)));
-      if (o.degrees.empty()) throw ValidationError("--degrees: needs at least one l in [2, 12]");
-    } else if (a == "--size-classes") o.size_classes = integer_option(value("--size-classes"), "--size-classes", 1, 10000);
-    else if (a == "--rdf-range") {
-      o.rdf_range = number_option(value("--rdf-range"), "--rdf-range");
-      if (!(o.rdf_range > 1)) throw ValidationError("--rdf-range: must be > 1 (in contact distances)");
-    } else if (a == "--rdf-bins") o.rdf_bins = integer_option(value("--rdf-bins"), "--rdf-bins", 10, 1000000);
-    else if (a == "--k-gamma-minimum") {
-      const std::string& minimum = value("--k-gamma-minimum");
-      if (minimum == "cell") o.k_gamma_minimum = AnalyzeOptions::CellMinimum::smallest_possible;
-      else if (minimum == "sample") o.k_gamma_minimum = AnalyzeOptions::CellMinimum::sample;
-      else {
-        o.k_gamma_minimum = AnalyzeOptions::CellMinimum::given;
-        o.k_gamma_given_minimum = number_option(minimum, "--k-gamma-minimum (cell, sample or a volume)");
-        if (!(o.k_gamma_given_minimum >= 0)) throw ValidationError("--k-gamma-minimum: a volume must be >= 0");
-      }
-    } else if (a == "--free-volume-directions")
-      o.free_volume_directions =
-          static_cast<int>(integer_option(value("--free-volume-directions"), "--free-volume-directions", 1, 100000));
-    else if (a == "--free-volume-seed")
-      o.free_volume_seed = integer_option(value("--free-volume-seed"), "--free-volume-seed", 0, 1L << 52);
-    else if (a == "--triclinic-corners") {
-      const std::string& corners = value("--triclinic-corners");
-      if (corners == "all") o.triclinic_corners = AnalyzeOptions::TriclinicCorners::all;
-      else if (corners == "contacts") o.triclinic_corners = AnalyzeOptions::TriclinicCorners::contacts;
-      else throw ValidationError("--triclinic-corners: must be all or contacts, got '" + corners + "'");
-    } else if (a == "--triclinic-tolerance") {
-      o.triclinic_tolerance = number_option(value("--triclinic-tolerance"), "--triclinic-tolerance");
-      if (!(o.triclinic_tolerance >= 0 && o.triclinic_tolerance < 1))
-        throw ValidationError("--triclinic-tolerance: must lie in [0, 1) radians");
-    }
-    else if (!a.empty() && a[0] == '-') throw ValidationError("unknown option " + a);
-    else if (o.input_path.empty()) o.input_path = a;
-    else throw ValidationError("unexpected argument " + a);
-  }
-  if (o.input_path.empty()) throw ValidationError("a PACKING.json is required");
-  for (const std::string& name : o.only) {
-    const bool known = std::any_of(std::begin(sections), std::end(sections), [&](const Section& s) { return name == s.name; });
-    if (!known)
-      throw ValidationError("--only: unknown section '" + name + "' (sections: " + section_names() + ")");
-  }
+  using CellMinimum = AnalyzeOptions::CellMinimum;
+  using TriclinicCorners = AnalyzeOptions::TriclinicCorners;
+  const Choices<TriclinicCorners> corners = {{"all", TriclinicCorners::all}, {"contacts", TriclinicCorners::contacts}};
+  std::vector<std::string> names;
+  for (const Section& section : sections) names.push_back(section.name);
+  std::string degrees;
+  for (const int l : o.degrees) degrees += (degrees.empty() ? std::string() : ",") + std::to_string(l);
+  CommandLine line("analyze");
+  line.describe("The jamming certificate runs up to N = " + std::to_string(certify_by_linear_algebra_up_to) +
+                " unless --only asks for it (above N = " + std::to_string(certify_by_default_up_to) +
+                " by linear algebra alone, which may leave it undecided). Output: JSON (stdout without -o), CSV tables, "
+                "PNG plots.");
+  line.argument({.name = "PACKING.json", .help = "the packing", .set = store(o.input_path)});
+  line.option({.name = "--output", .alias = "-o", .value = "ANALYSIS.json", .help = "the analysis", .default_shown = "stdout",
+               .set = store(o.output_path)});
+  line.option({.name = "--csv", .value = "DIR", .help = "the tables, one CSV file each", .set = store(o.csv_dir)});
+  line.option({.name = "--plots", .value = "DIR", .help = "PNG plots (needs python3-matplotlib)", .set = store(o.plots_dir)});
+  line.option({.name = "--only", .value = "SECTION,...", .help = "the sections to run: " + section_names(),
+               .default_shown = "all",
+               .set = [&](const std::string& v) {
+                 o.only = list_value(v);
+                 for (const std::string& name : o.only)
+                   if (std::find(names.begin(), names.end(), name) == names.end())
+                     throw ValidationError("unknown section '" + name + "' (sections: " + section_names() + ")");
+               }});
+  line.option({.name = "--per-particle", .help = "per-particle arrays in the JSON too (they are always in the CSV files)",
+               .set = set_to(o.per_particle, true)});
+  line.option({.name = "--gap-tolerance", .value = "X", .help = "relative gap of a contact",
+               .default_shown = "the packing file's metrics.contact_tolerance, else " + shown(default_gap_tolerance),
+               .set = [&](const std::string& v) { o.gap_tolerance = number_value(v, {0, 1, true, true}); }});
+  line.option({.name = "--nearest", .value = "K", .help = "order: k of the k-nearest-neighbour bond order",
+               .default_shown = "12 in 3D, 6 in 2D",
+               .set = [&](const std::string& v) { o.nearest = static_cast<int>(integer_value(v, 1, 1000)); }});
+  line.option({.name = "--degrees", .value = "L,...", .help = "order: the degrees l of q_l", .default_shown = degrees,
+               .set = [&](const std::string& v) {
+                 o.degrees.clear();
+                 for (const std::string& l : list_value(v)) o.degrees.push_back(static_cast<int>(integer_value(l, 2, 12)));
+                 if (o.degrees.empty()) throw ValidationError("needs at least one l in [2, 12]");
+               }});
+  line.option({.name = "--size-classes", .value = "K", .help = "contacts: classes of particle size for P(z) by size",
+               .default_shown = std::to_string(o.size_classes),
+               .set = [&](const std::string& v) { o.size_classes = static_cast<std::size_t>(integer_value(v, 1, 10000)); }});
+  line.option({.name = "--rdf-range", .value = "X", .help = "radial: g(r) up to X contact distances (at most half the box)",
+               .default_shown = shown(o.rdf_range),
+               .set = [&](const std::string& v) { o.rdf_range = number_value(v, {1, Interval{}.highest, true, false}); }});
+  line.option({.name = "--rdf-bins", .value = "B", .help = "radial: bins of g(r)", .default_shown = std::to_string(o.rdf_bins),
+               .set = [&](const std::string& v) { o.rdf_bins = static_cast<std::size_t>(integer_value(v, 10, 1000000)); }});
+  line.option({.name = "--k-gamma-minimum", .value = "cell|sample|W",
+               .help = "voronoi: W_min of the k-Gamma fit: the smallest possible cell, the sample's smallest, or a volume",
+               .default_shown = "cell",
+               .set = [&](const std::string& v) {
+                 if (v == "cell") o.k_gamma_minimum = CellMinimum::smallest_possible;
+                 else if (v == "sample") o.k_gamma_minimum = CellMinimum::sample;
+                 else {
+                   o.k_gamma_minimum = CellMinimum::given;
+                   o.k_gamma_given_minimum = number_value(v, {0, Interval{}.highest});
+                 }
+               }});
+  line.option({.name = "--free-volume-directions", .value = "M", .help = "voronoi: directions per particle of the orientational free volume",
+               .default_shown = std::to_string(o.free_volume_directions),
+               .set = [&](const std::string& v) { o.free_volume_directions = static_cast<int>(integer_value(v, 1, 100000)); }});
+  line.option({.name = "--free-volume-seed", .value = "S", .help = "voronoi: seed of those directions",
+               .default_shown = std::to_string(o.free_volume_seed),
+               .set = [&](const std::string& v) { o.free_volume_seed = static_cast<std::uint64_t>(integer_value(v, 0, 1LL << 52)); }});
+  line.option({.name = "--triclinic-corners", .value = choice_placeholder(choice_names(corners)),
+               .help = "triclinic: which tetrahedron corners are cells",
+               .default_shown = "contacts, or all when no corner's three edges are contacts",
+               .set = [&](const std::string& v) { o.triclinic_corners = choice_value(v, corners); }});
+  line.option({.name = "--triclinic-tolerance", .value = "RAD", .help = "triclinic: angle tolerance, radians",
+               .default_shown = shown(o.triclinic_tolerance),
+               .set = [&](const std::string& v) { o.triclinic_tolerance = number_value(v, {0, 1, false, true}); }});
+  line.option({.name = "--quiet", .alias = "-q", .help = "no warnings or summary on stderr", .set = set_to(o.quiet, true)});
+  line.parse(args);
+  // An option of a section that --only leaves out would be silently ignored.
+  const std::pair<const char*, const char*> section_options[] = {
+      {"--nearest", "order"}, {"--degrees", "order"}, {"--size-classes", "contacts"}, {"--rdf-range", "radial"},
+      {"--rdf-bins", "radial"}, {"--k-gamma-minimum", "voronoi"}, {"--free-volume-directions", "voronoi"},
+      {"--free-volume-seed", "voronoi"}, {"--triclinic-corners", "triclinic"}, {"--triclinic-tolerance", "triclinic"}};
+  for (const auto& [option, section] : section_options)
+    if (line.given(option) && !selected(o, section))
+      throw ValidationError(std::string(option) + ": does not apply: --only leaves out " + section);
   return o;
 }
 

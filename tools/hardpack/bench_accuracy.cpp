@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "accuracy_sweeps.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
@@ -32,20 +33,17 @@ struct AccuracyCommand {
 AccuracyCommand parse(const Arguments& args) {
   AccuracyCommand o;
   o.settings.threads = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
-  for (std::size_t k = 1; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    if (a == "--quick") o.settings.quick = true;
-    else if (a == "-o" || a == "--output") o.output = option_value(args, k, "-o");
-    else if (a == "--plots") o.plots = option_value(args, k, "--plots");
-    else if (a == "--threads") {
-      const std::string text = option_value(args, k, "--threads");
-      char* end = nullptr;
-      const long threads = std::strtol(text.c_str(), &end, 10);
-      if (end == text.c_str() || *end != '\0' || threads < 1 || threads > 256)
-        throw ValidationError("--threads: must be an integer in [1, 256], got '" + text + "'");
-      o.settings.threads = static_cast<unsigned>(threads);
-    } else throw ValidationError("bench accuracy: unknown option " + a);
-  }
+  CommandLine line("bench accuracy");
+  line.describe("Sweeps of the LS stop pressure and growth rate, MC iterations, event queue, Voronoi kernel and contact "
+                "tolerance; Markdown tables on stdout as they finish. Exits 1 when the two event queues give different "
+                "packings.");
+  line.option({.name = "--quick", .help = "two seeds instead of three, and the sweeps' quick sizes", .set = set_to(o.settings.quick, true)});
+  line.option({.name = "--output", .alias = "-o", .value = "FILE", .help = "the JSON report", .set = store(o.output)});
+  line.option({.name = "--plots", .value = "DIR", .help = "PNG plots (needs python3-matplotlib)", .set = store(o.plots)});
+  line.option({.name = "--threads", .value = "T", .help = "worker threads",
+               .default_shown = "the cores, at most 2 (here " + std::to_string(o.settings.threads) + ")",
+               .set = [&](const std::string& v) { o.settings.threads = static_cast<unsigned>(integer_value(v, 1, 256)); }});
+  line.parse(args);
   o.settings.seeds.resize(o.settings.quick ? 2 : 3);
   std::iota(o.settings.seeds.begin(), o.settings.seeds.end(), 1);
   return o;

@@ -13,6 +13,7 @@
 
 #include "analysis/packing_metrics.hpp"
 #include "certify/jamming_certificate.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "io/packing_json.hpp"
 #include "ls/ls_protocol.hpp"
@@ -89,11 +90,13 @@ void print_certified(const std::string& name, const Packing& packing, double con
 int bench_certify(const Arguments& args) {
   bool quick = false;
   std::vector<std::string> files;
-  for (std::size_t k = 1; k < args.size(); ++k) {
-    if (args[k] == "--quick") quick = true;
-    else if (args[k] == "--packing") files.push_back(option_value(args, k, "--packing"));
-    else throw ValidationError("bench certify: unknown option " + args[k]);
-  }
+  CommandLine line("bench certify");
+  line.describe("On LS packings made in this run and on the packing files given; the verdicts of both ways side by side "
+                "(Markdown on stdout). A benchmark, not a test.");
+  line.option({.name = "--quick", .help = "N = 250 instead of 1000, and no N = 1e4 packing", .set = set_to(quick, true)});
+  line.option({.name = "--packing", .value = "FILE", .help = "also certify this packing file", .repeatable = true,
+               .set = [&](const std::string& path) { files.push_back(path); }});
+  line.parse(args);
   double load[3] = {0, 0, 0};
   getloadavg(load, 3);
   std::printf("hardpack %s (%s) bench certify%s: the jamming certificate by linear algebra first and by the linear "

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analysis/packing_metrics.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "edmd/calendar_queue.hpp"
 #include "edmd/event_driven_md.hpp"
@@ -135,18 +136,13 @@ void print_row(const std::string& name, const std::string& value, const std::str
 
 }  // namespace
 
-int bench(const Arguments& args) {
-  if (!args.empty() && args[0] == "accuracy") return bench_accuracy(args);
-  if (!args.empty() && args[0] == "enumeration") return bench_enumeration(args);
-  if (!args.empty() && args[0] == "certify") return bench_certify(args);
-  if (args.empty() || args[0] != "engine")
-    throw ValidationError("bench: expected 'bench engine|enumeration|accuracy|certify [options]'");
+int bench_engine(const Arguments& args) {
   bool quick = false, million = false;
-  for (std::size_t k = 1; k < args.size(); ++k) {
-    if (args[k] == "--quick") quick = true;
-    else if (args[k] == "--large") million = true;
-    else throw ValidationError("bench engine: unknown option " + args[k]);
-  }
+  CommandLine line("bench engine");
+  line.describe("A benchmark, not a test: every figure is measured in this run, baselines included. The table goes to stdout.");
+  line.option({.name = "--quick", .help = "smaller systems, one round", .set = set_to(quick, true)});
+  line.option({.name = "--large", .help = "also jam N = 1e6 (about 2 CPU hours, 1.2 GB at the peak)", .set = set_to(million, true)});
+  line.parse(args);
   const double shell = EngineOptions{}.shell;
   const double per_particle = quick ? 10 : 50;
   std::printf("hardpack %s (%s) bench engine%s: 3D hard spheres, one thread, CPU time\n\n", HARDPACK_VERSION,

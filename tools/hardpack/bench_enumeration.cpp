@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "analysis/contact_network.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "enumeration/classify_packings.hpp"
 #include "enumeration/enumeration_document.hpp"
@@ -228,10 +229,11 @@ void throughput_table(const Scene& base, const TimedTrials& ls_one_thread, bool 
 
 int bench_enumeration(const Arguments& args) {
   bool quick = false;
-  for (std::size_t k = 1; k < args.size(); ++k) {
-    if (args[k] == "--quick") quick = true;
-    else throw ValidationError("bench enumeration: unknown option " + args[k]);
-  }
+  CommandLine line("bench enumeration");
+  line.describe("MC against the number of iterations, LS against the stop pressure, trials/s against the targets; "
+                "Markdown tables on stdout. A benchmark, not a test.");
+  line.option({.name = "--quick", .help = "fewer trials", .set = set_to(quick, true)});
+  line.parse(args);
   double load[3] = {std::nan(""), std::nan(""), std::nan("")};
   getloadavg(load, 3);
   std::printf("hardpack %s (%s) bench enumeration%s: 6 bidisperse disks (3 + 3, ratio 1.4, periodic square); "

@@ -10,6 +10,7 @@
 
 #include "analysis/packing_metrics.hpp"
 #include "certify/jamming_certificate.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "io/atomic_file.hpp"
 #include "io/packing_json.hpp"
@@ -27,36 +28,34 @@ struct CertifyOptions {
   bool quiet = false;
 };
 
-double positive_number(const std::string& text, const char* option) {
-  std::size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(text, &used);
-  } catch (const std::exception&) {
-  }
-  if (used != text.size() || !(x > 0) || !std::isfinite(x))
-    throw ValidationError(std::string(option) + ": must be a positive number, got " + text);
-  return x;
-}
-
 CertifyOptions parse(const Arguments& args) {
   CertifyOptions o;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto number = [&](const char* name) { return positive_number(option_value(args, k, name), name); };
-    if (a == "-o" || a == "--output") o.output_path = option_value(args, k, "-o");
-    else if (a == "--forces") o.forces_path = option_value(args, k, "--forces");
-    else if (a == "--contact-tolerance") o.contact_tolerance = number("--contact-tolerance");
-    else if (a == "--displacement-bound") o.certificate.collective.displacement_bound = number("--displacement-bound");
-    else if (a == "--force-tolerance") o.certificate.force_tolerance = number("--force-tolerance");
-    else if (a == "--objectives") o.certificate.collective.objectives = static_cast<int>(number("--objectives"));
-    else if (a == "--linear-programs") o.certificate.linear_algebra_first = false;
-    else if (a == "--quiet" || a == "-q") o.quiet = true;
-    else if (!a.empty() && a[0] == '-') throw ValidationError("unknown option " + a);
-    else if (o.packing_path.empty()) o.packing_path = a;
-    else throw ValidationError("unexpected argument " + a);
-  }
-  if (o.packing_path.empty()) throw ValidationError("a PACKING.json is required");
+  JammingCertificateOptions& c = o.certificate;
+  CommandLine line("certify");
+  line.describe("Collective jamming by a rigidity proof or floppy motions where the linear algebra decides, else the "
+                "linear program of Donev et al. The certificate goes to stdout as JSON without -o, a one-line summary "
+                "to stderr.");
+  line.argument({.name = "PACKING.json", .help = "the packing", .set = store(o.packing_path)});
+  line.option({.name = "--output", .alias = "-o", .value = "CERTIFICATE.json", .help = "the certificate",
+               .default_shown = "stdout", .set = store(o.output_path)});
+  line.option({.name = "--forces", .value = "FILE.csv", .help = "the contact forces, one row per contact",
+               .set = store(o.forces_path)});
+  line.option({.name = "--contact-tolerance", .value = "X", .help = "relative gap of a contact",
+               .default_shown = "the packing file's metrics.contact_tolerance, else the rule from its metrics.reduced_pressure",
+               .set = [&](const std::string& v) { o.contact_tolerance = number_value(v, positive); }});
+  line.option({.name = "--displacement-bound", .value = "X", .help = "the linear program's bound D on each displacement, in mean diameters",
+               .default_shown = shown(c.collective.displacement_bound),
+               .set = [&](const std::string& v) { c.collective.displacement_bound = number_value(v, positive); }});
+  line.option({.name = "--force-tolerance", .value = "X", .help = "largest residual per contact, in mean forces, of balanced forces",
+               .default_shown = shown(c.force_tolerance),
+               .set = [&](const std::string& v) { c.force_tolerance = number_value(v, positive); }});
+  line.option({.name = "--objectives", .value = "K", .help = "random objectives of the linear program",
+               .default_shown = std::to_string(c.collective.objectives),
+               .set = [&](const std::string& v) { c.collective.objectives = static_cast<int>(integer_value(v, 1, 1000000)); }});
+  line.option({.name = "--linear-programs", .help = "skip the linear algebra and solve the programs",
+               .set = set_to(c.linear_algebra_first, false)});
+  line.option({.name = "--quiet", .alias = "-q", .help = "no summary on stderr", .set = set_to(o.quiet, true)});
+  line.parse(args);
   return o;
 }
 

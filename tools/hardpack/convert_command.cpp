@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "interop/format_dispatch.hpp"
 #include "interop/text_lines.hpp"
@@ -20,45 +21,39 @@ struct ConvertOptions {
   double density = 1.0;
 };
 
-double positive_number(const std::string& text, const std::string& option) {
-  const auto value = parse_finite(text);
-  if (!value || !(*value > 0)) throw ValidationError(option + ": must be a number > 0, got '" + text + "'");
-  return *value;
-}
-
-std::vector<double> box_lengths_of(const std::string& text) {
-  std::vector<double> box;
-  for (std::string_view field : split_fields(text, ",")) box.push_back(positive_number(std::string(field), "--box"));
-  if (box.size() != 2 && box.size() != 3) throw ValidationError("--box: must be L1,L2 or L1,L2,L3, got '" + text + "'");
-  return box;
-}
-
-XyzdDiameters xyzd_diameters_named(const std::string& name) {
-  if (name == "porosity") return XyzdDiameters::porosity;
-  if (name == "contact") return XyzdDiameters::contact;
-  if (name == "stored") return XyzdDiameters::stored;
-  throw ValidationError("--xyzd-diameters: must be porosity, contact or stored, got '" + name + "'");
-}
-
 ConvertOptions parse(const Arguments& args) {
   ConvertOptions o;
-  std::vector<std::string> files;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&](const char* name) { return option_value(args, k, name); };
-    if (a == "--from") o.from = packing_format_named(value("--from"));
-    else if (a == "--to") o.to = packing_format_named(value("--to"));
-    else if (a == "--box") o.read.box = box_lengths_of(value("--box"));
-    else if (a == "--wrap") o.read.wrap = true;
-    else if (a == "--xyzd-diameters") o.read.xyzd_diameters = xyzd_diameters_named(value("--xyzd-diameters"));
-    else if (a == "--overlap-tolerance") o.overlap_tolerance = positive_number(value("--overlap-tolerance"), "--overlap-tolerance");
-    else if (a == "--density") o.density = positive_number(value("--density"), "--density");
-    else if (!a.empty() && a[0] == '-') throw ValidationError("unknown option " + a);
-    else files.push_back(a);
-  }
-  if (files.size() != 2) throw ValidationError("expected IN and OUT files, got " + std::to_string(files.size()) + " file name(s)");
-  o.input = files[0];
-  o.output = files[1];
+  const Choices<XyzdDiameters> diameters = {
+      {"porosity", XyzdDiameters::porosity}, {"contact", XyzdDiameters::contact}, {"stored", XyzdDiameters::stored}};
+  CommandLine line("convert");
+  line.describe("Formats (by extension unless named): " + packing_format_list() +
+                ". The packing is checked for overlaps before anything is written.");
+  line.argument({.name = "IN", .help = "the packing to read", .set = store(o.input)});
+  line.argument({.name = "OUT", .help = "the file to write (atomically)", .set = store(o.output)});
+  line.option({.name = "--from", .value = "FMT", .help = "the input format", .default_shown = "by IN's extension",
+               .set = [&](const std::string& v) { o.from = packing_format_named(v); }});
+  line.option({.name = "--to", .value = "FMT", .help = "the output format", .default_shown = "by OUT's extension",
+               .set = [&](const std::string& v) { o.to = packing_format_named(v); }});
+  line.option({.name = "--box", .value = "L1,L2[,L3]", .help = "box lengths for inputs that may lack them (csv, text, xyzd)",
+               .default_shown = "from the file",
+               .set = [&](const std::string& v) {
+                 for (const std::string& length : list_value(v)) o.read.box.push_back(number_value(length, positive));
+                 if (o.read.box.size() != 2 && o.read.box.size() != 3)
+                   throw ValidationError("must be L1,L2 or L1,L2,L3, got '" + v + "'");
+               }});
+  line.option({.name = "--wrap", .help = "fold positions outside the periodic box back in (else they are errors)",
+               .set = set_to(o.read.wrap, true)});
+  line.option({.name = "--xyzd-diameters", .value = choice_placeholder(choice_names(diameters)),
+               .help = "the final diameters of a .xyzd file: scaled to the .nfo's final porosity, to the closest pair touching, or as "
+                       "stored",
+               .default_shown = "porosity when the .nfo gives it, else contact",
+               .set = [&](const std::string& v) { o.read.xyzd_diameters = choice_value(v, diameters); }});
+  line.option({.name = "--overlap-tolerance", .value = "X",
+               .help = "relative gap below -X is an overlap, an error", .default_shown = shown(o.overlap_tolerance),
+               .set = [&](const std::string& v) { o.overlap_tolerance = number_value(v, positive); }});
+  line.option({.name = "--density", .value = "RHO", .help = "the density column of a LAMMPS data file",
+               .default_shown = shown(o.density), .set = [&](const std::string& v) { o.density = number_value(v, positive); }});
+  line.parse(args);
   return o;
 }
 

@@ -1,10 +1,10 @@
 // hardpack enumerate: many independent trials of a small scene, grouped into its distinct
 // mechanically stable packings, with their frequencies.
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <optional>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "enumeration/enumeration_document.hpp"
 #include "enumeration_plots.hpp"
@@ -28,53 +28,41 @@ struct EnumerateOptions {
   bool quiet = false;
 };
 
-// A whole-string unsigned integer, else ValidationError naming the option.
-std::uint64_t parse_count(const std::string& text, const std::string& option) {
-  std::uint64_t value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size())
-    throw ValidationError(option + ": must be a non-negative integer, got '" + text + "'");
-  return value;
-}
-
 EnumerateOptions parse(const Arguments& args) {
   EnumerateOptions o;
-  bool trials_given = false;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&](const char* name) { return option_value(args, k, name); };
-    if (a == "-o" || a == "--output") o.output_path = value("-o");
-    else if (a == "--csv") o.csv_path = value("--csv");
-    else if (a == "--plots") o.plots_path = value("--plots");
-    else if (a == "--trials") {
-      o.trials = parse_count(value("--trials"), "--trials");
-      trials_given = true;
-    } else if (a == "--threads") {
-      const std::uint64_t threads = parse_count(value("--threads"), "--threads");
-      if (threads == 0 || threads > 1024) throw ValidationError("--threads: must be 1 to 1024, got " + std::to_string(threads));
-      o.threads = static_cast<unsigned>(threads);
-    } else if (a == "--shard") {
-      const std::string spec = value("--shard");
-      const std::size_t slash = spec.find('/');
-      if (slash == std::string::npos) throw ValidationError("--shard: must be i/n, got '" + spec + "'");
-      o.shard_index = parse_count(spec.substr(0, slash), "--shard index");
-      o.shard_count = parse_count(spec.substr(slash + 1), "--shard count");
-      if (o.shard_count == 0 || o.shard_index >= o.shard_count)
-        throw ValidationError("--shard: must be i/n with 0 <= i < n, got '" + spec + "'");
-    } else if (a == "--tolerance") {
-      const std::string text = value("--tolerance");
-      double tolerance = 0;
-      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), tolerance);
-      if (error != std::errc() || end != text.data() + text.size() || !(tolerance > 0 && tolerance < 1))
-        throw ValidationError("--tolerance: must be a number in (0, 1), got '" + text + "'");
-      o.tolerance = tolerance;
-    } else if (a == "--quiet" || a == "-q") o.quiet = true;
-    else if (!a.empty() && a[0] == '-') throw ValidationError("unknown option " + a);
-    else if (o.scene_path.empty()) o.scene_path = a;
-    else throw ValidationError("unexpected argument " + a);
-  }
-  if (o.scene_path.empty()) throw ValidationError("a SCENE.json is required");
-  if (!trials_given || o.trials == 0) throw ValidationError("--trials: must be given, K >= 1");
+  Scene ls_scene, mc_scene;
+  ls_scene.protocol = Scene::ProtocolKind::ls;
+  mc_scene.protocol = Scene::ProtocolKind::mc;
+  CommandLine line("enumerate");
+  line.describe("Under mpirun -np P the ranks share the trials and rank 0 writes the result. Without -o and --csv the CSV "
+                "table goes to stdout.");
+  line.argument({.name = "SCENE.json", .help = "the scene (3 to 64 particles)", .set = store(o.scene_path)});
+  line.option({.name = "--trials", .value = "K", .help = "independent trials, each from its own random start",
+               .required = true,
+               .set = [&](const std::string& v) { o.trials = static_cast<std::uint64_t>(integer_value(v, 1)); }});
+  line.option({.name = "--output", .alias = "-o", .value = "RESULT.json", .help = "the enumeration result",
+               .set = store(o.output_path)});
+  line.option({.name = "--csv", .value = "FILE", .help = "the table of distinct packings", .set = store(o.csv_path)});
+  line.option({.name = "--plots", .value = "DIR",
+               .help = "frequency against rank, q2 against phi (PNG, needs python3-matplotlib)",
+               .set = store(o.plots_path)});
+  line.option({.name = "--threads", .value = "T", .help = "worker threads", .default_shown = std::to_string(o.threads),
+               .set = [&](const std::string& v) { o.threads = static_cast<unsigned>(integer_value(v, 1, 1024)); }});
+  line.option({.name = "--shard", .value = "i/n", .help = "run trials i, i + n, i + 2n, ... of K (merge combines the shards)",
+               .default_shown = std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count),
+               .set = [&](const std::string& spec) {
+                 const std::size_t slash = spec.find('/');
+                 if (slash == std::string::npos) throw ValidationError("must be i/n, got '" + spec + "'");
+                 o.shard_index = static_cast<std::uint64_t>(integer_value(spec.substr(0, slash), 0));
+                 o.shard_count = static_cast<std::uint64_t>(integer_value(spec.substr(slash + 1), 0));
+                 if (o.shard_index >= o.shard_count) throw ValidationError("must be i/n with 0 <= i < n, got '" + spec + "'");
+               }});
+  line.option({.name = "--tolerance", .value = "X", .help = "invariant distance below which two packings are one class",
+               .default_shown = shown(default_enumeration_tolerance(ls_scene)) + " for LS, " +
+                                shown(default_enumeration_tolerance(mc_scene)) + " for MC",
+               .set = [&](const std::string& v) { o.tolerance = number_value(v, {0, 1, true, true}); }});
+  line.option({.name = "--quiet", .alias = "-q", .help = "no progress line or summary", .set = set_to(o.quiet, true)});
+  line.parse(args);
   return o;
 }
 

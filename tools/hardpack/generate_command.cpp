@@ -8,6 +8,7 @@
 
 #include "analysis/packing_metrics.hpp"
 #include "certify/jamming_certificate.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "io/packing_json.hpp"
 #include "ls/ls_protocol.hpp"
@@ -32,19 +33,26 @@ struct GenerateOptions {
 
 GenerateOptions parse(const Arguments& args) {
   GenerateOptions o;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&](const char* name) { return option_value(args, k, name); };
-    if (a == "-o" || a == "--output") o.output_path = value("-o");
-    else if (a == "--resume") o.resume_path = value("--resume");
-    else if (a == "--quiet" || a == "-q") o.quiet = true;
-    else if (a == "--certify") o.certify = GenerateOptions::Certify::always;
-    else if (a == "--no-certify") o.certify = GenerateOptions::Certify::never;
-    else if (!a.empty() && a[0] == '-') throw ValidationError("unknown option " + a);
-    else if (o.scene_path.empty()) o.scene_path = a;
-    else throw ValidationError("unexpected argument " + a);
-  }
-  if (o.output_path.empty()) throw ValidationError("-o PACKING.json is required");
+  using Certify = GenerateOptions::Certify;
+  CommandLine line("generate");
+  line.describe("Ctrl-C or SIGTERM stops an LS run with the packing so far and a checkpoint, PACKING.json.checkpoint.json, "
+                "that --resume continues. Progress and a one-line summary go to stderr.");
+  line.argument({.name = "SCENE.json", .help = "the scene (optional with --resume, whose checkpoint holds it; given, it must be "
+                                               "that scene)",
+                 .count = Positional::Count::optional, .set = store(o.scene_path)});
+  line.option({.name = "--output", .alias = "-o", .value = "PACKING.json", .help = "the packing file", .required = true,
+               .set = store(o.output_path)});
+  line.option({.name = "--resume", .value = "CHECKPOINT.json", .help = "continue the interrupted LS run of this checkpoint",
+               .set = store(o.resume_path)});
+  line.option({.name = "--quiet", .alias = "-q", .help = "no progress line or summary", .set = set_to(o.quiet, true)});
+  line.option({.name = "--certify",
+               .help = "the jamming certificate with its linear programs at any N (by default: up to N = " +
+                       std::to_string(certify_by_default_up_to) + ", by linear algebra alone up to N = " +
+                       std::to_string(certify_by_linear_algebra_up_to) + ", for jammed runs only)",
+               .excludes = {"--no-certify"}, .set = set_to(o.certify, Certify::always)});
+  line.option({.name = "--no-certify", .help = "no jamming certificate", .excludes = {"--certify"},
+               .set = set_to(o.certify, Certify::never)});
+  line.parse(args);
   if (o.scene_path.empty() && o.resume_path.empty()) throw ValidationError("a SCENE.json (or --resume CHECKPOINT.json) is required");
   return o;
 }

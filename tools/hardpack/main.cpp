@@ -1,93 +1,121 @@
 // hardpack: generate and analyse jammed packings of hard disks and spheres.
+#include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <string>
 
+#include "command_line.hpp"
 #include "commands.hpp"
+#include "interop/text_lines.hpp"
 #include "scene/scene.hpp"
 
 namespace hardpack::cli {
 
-const std::string& option_value(const Arguments& args, std::size_t& k, const char* option) {
-  if (k + 1 >= args.size()) throw ValidationError(std::string(option) + ": needs a value");
-  return args[++k];
+const std::vector<Command>& all_commands() {
+  static const std::vector<Command> commands = {
+      {"generate", "make a jammed packing (Lubachevsky–Stillinger or Monte Carlo growth) from a scene", generate},
+      {"enumerate", "the distinct mechanically stable packings of a small system (3 to 64 particles), with their frequencies",
+       enumerate},
+      {"merge", "combine the shard results of one enumeration", merge},
+      {"convert", "a packing between formats: json, lammps-data, lammps-dump, extxyz, csv, text, xyzd", convert},
+      {"render", "draw a packing, or an enumeration result's distinct packings as a contact sheet (PNG, PDF, SVG)", render},
+      {"analyze", "structure of a packing: contacts, fabric, g(r), bond order, Voronoi and triclinic cells, equation of "
+                  "state, the jamming certificate",
+       analyze},
+      {"certify", "is it jammed? contact forces, collective jamming and a verdict", certify},
+      {"bench engine", "event-engine speed table (collisions/s, queues, memory, jamming time)", bench_engine},
+      {"bench enumeration", "enumeration accuracy and speed on 6 bidisperse disks", bench_enumeration},
+      {"bench accuracy", "what accuracy costs in time: the LS, MC, queue, Voronoi and contact-tolerance sweeps",
+       bench_accuracy},
+      {"bench certify", "the jamming certificate's cost, linear algebra first against the linear programs alone",
+       bench_certify},
+  };
+  return commands;
 }
 
 }  // namespace hardpack::cli
 
 namespace {
 
-constexpr const char* usage = R"(usage: hardpack COMMAND [ARGS]
+using hardpack::cli::Command;
 
-commands:
-  generate SCENE.json -o PACKING.json [--quiet] [--resume CHECKPOINT.json] [--certify | --no-certify]
-                       make a jammed packing (Lubachevsky–Stillinger or Monte Carlo growth); metrics carry
-                       the jamming certificate (by default up to N = 2000)
-  enumerate SCENE.json --trials K [-o RESULT.json] [--csv FILE] [--threads T] [--shard i/n] [--tolerance X] [--plots DIR]
-                       distinct mechanically stable packings of a small system (3 to 64 particles);
-                       under mpirun -np P the ranks share the trials and rank 0 writes the result;
-                       --plots: frequency against rank, q2 against phi (PNG, needs python3-matplotlib)
-  merge SHARD.json ... -o RESULT.json [--csv FILE] [--plots DIR]
-                       combine the shard results of one enumeration
-  convert IN OUT [--from FMT] [--to FMT] [--box L1,L2[,L3]] [--wrap] [--overlap-tolerance X]
-                 [--density RHO] [--xyzd-diameters porosity|contact|stored]
-                       a packing between formats: json, lammps-data, lammps-dump, extxyz, csv, text, xyzd
-  render PACKING -o PICTURE.png [--from FMT] [--view projection|slice|both] [--contact-tolerance X] [--max-panels K]
-                       draw a packing (2D disks with contacts and rattlers; 3D projection and slice) or
-                       an enumeration result's distinct packings as a contact sheet (needs python3-matplotlib)
-  analyze PACKING.json [-o ANALYSIS.json] [--csv DIR] [--plots DIR] [--only contacts,fabric,radial,order,voronoi,triclinic,eos,certify]
-                       [--per-particle] [--gap-tolerance X] [--nearest K] [--degrees 4,6] [--size-classes K]
-                       [--rdf-range X] [--rdf-bins B] [--k-gamma-minimum cell|sample|W] [--free-volume-directions M]
-                       [--free-volume-seed S] [--triclinic-corners all|contacts] [--triclinic-tolerance RAD] [--quiet]
-                       structure of a packing: contacts and rattlers, P(z), C(r), fabric, g(r) and Z(r), bond order
-                       (contacts, k nearest, Voronoi), Voronoi cells (k-Gamma, orientational free volume), triclinic
-                       cells, Song–Wang–Makse, the jamming certificate (N <= 1e4 unless asked for; above
-                       N = 2000 by linear algebra alone, which may leave it undecided);
-                       JSON (stdout without -o), CSV, PNG plots
-  certify PACKING.json [-o CERTIFICATE.json] [--forces FILE.csv] [--contact-tolerance X]
-                       [--displacement-bound X] [--force-tolerance X] [--objectives K] [--linear-programs] [--quiet]
-                       is it jammed? contact forces, collective jamming (a rigidity proof or floppy motions,
-                       else the linear program of Donev et al.), verdict; JSON (stdout without -o);
-                       --linear-programs: skip the linear algebra and solve the programs
-  bench engine [--quick] [--large]
-                       event-engine speed table (collisions/s, queues, memory, jamming time)
-  bench enumeration [--quick]
-                       enumeration accuracy and speed on 6 bidisperse disks (MC against N_I, LS against
-                       the stop pressure, trials/s against the targets)
-  bench accuracy [--quick] [-o FILE] [--plots DIR] [--threads T]
-                       what accuracy costs in time: LS stop pressure and growth rate, MC iterations, event
-                       queue, Voronoi kernel, contact tolerance (Markdown; JSON report; PNG plots)
-  bench certify [--quick] [--packing FILE ...]
-                       the jamming certificate's cost, linear algebra first against the linear programs alone
-  help                 this text
-)";
+// The commands whose name starts with `prefix`, one line each.
+std::string command_list(const std::string& prefix) {
+  std::string text;
+  for (const Command& c : hardpack::cli::all_commands()) {
+    const std::string name = c.name;
+    if (name.rfind(prefix, 0) != 0) continue;
+    text += hardpack::cli::help_line(name, c.summary);
+  }
+  return text;
+}
+
+std::string overview() {
+  return "usage: hardpack COMMAND [ARGS]\n\ncommands:\n" + command_list("") +
+         hardpack::cli::help_line("help [COMMAND]", "this list, or the command's help") +
+         hardpack::cli::help_line("--version", "the version and git revision") + "\n"
+         "hardpack COMMAND --help: the command's arguments and options, with their defaults.\n";
+}
+
+// The command that the first `length` words name ("generate", or "bench" "engine"); null if none.
+const Command* command_named(const hardpack::cli::Arguments& words, std::size_t& length) {
+  for (const Command& c : hardpack::cli::all_commands()) {
+    const std::vector<std::string_view> name = hardpack::split_fields(c.name, " ");
+    if (words.size() >= name.size() && std::equal(name.begin(), name.end(), words.begin())) {
+      length = name.size();
+      return &c;
+    }
+  }
+  return nullptr;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || std::strcmp(argv[1], "help") == 0 || std::strcmp(argv[1], "--help") == 0) {
-    std::fputs(usage, argc < 2 ? stderr : stdout);
-    return argc < 2 ? 2 : 0;
-  }
-  const std::string command = argv[1];
-  const hardpack::cli::Arguments args(argv + 2, argv + argc);
-  try {
-    if (command == "generate") return hardpack::cli::generate(args);
-    if (command == "bench") return hardpack::cli::bench(args);
-    if (command == "enumerate") return hardpack::cli::enumerate(args);
-    if (command == "merge") return hardpack::cli::merge(args);
-    if (command == "convert") return hardpack::cli::convert(args);
-    if (command == "render") return hardpack::cli::render(args);
-    if (command == "analyze") return hardpack::cli::analyze(args);
-    if (command == "certify") return hardpack::cli::certify(args);
-    std::fprintf(stderr, "hardpack: unknown command '%s'\n%s", command.c_str(), usage);
+  hardpack::cli::Arguments words(argv + 1, argv + argc);
+  if (words.empty()) {
+    std::fputs(overview().c_str(), stderr);
     return 2;
+  }
+  if (words[0] == "--version") {
+    std::printf("hardpack %s (git %s)\n", HARDPACK_VERSION, HARDPACK_GIT);
+    return 0;
+  }
+  if (words[0] == "help" || words[0] == "--help" || words[0] == "-h") {
+    if (words.size() == 1) {
+      std::fputs(overview().c_str(), stdout);
+      return 0;
+    }
+    words.erase(words.begin());  // help COMMAND: that command's --help
+    words.push_back("--help");
+  }
+  std::size_t length = 1;
+  const Command* command = command_named(words, length);
+  if (!command) {
+    // A group ("bench") without its sub-command lists its sub-commands.
+    const std::string group = command_list(words[0] + " ");
+    const bool help = words.size() > 1 && (words[1] == "--help" || words[1] == "-h");
+    if (!group.empty() && help) {
+      std::printf("usage: hardpack %s COMMAND [ARGS]\n\ncommands:\n%s", words[0].c_str(), group.c_str());
+      return 0;
+    }
+    if (!group.empty())
+      std::fprintf(stderr, "hardpack %s: expected one of these commands%s%s:\n%s", words[0].c_str(),
+                   words.size() > 1 ? ", got " : "", words.size() > 1 ? words[1].c_str() : "", group.c_str());
+    else
+      std::fprintf(stderr, "hardpack: unknown command '%s'\n%s", words[0].c_str(), overview().c_str());
+    return 2;
+  }
+  const hardpack::cli::Arguments args(words.begin() + static_cast<std::ptrdiff_t>(length), words.end());
+  try {
+    return command->run(args);
+  } catch (const hardpack::cli::HelpShown&) {
+    return 0;
   } catch (const hardpack::ValidationError& e) {
-    std::fprintf(stderr, "hardpack %s: %s\n", command.c_str(), e.what());
+    std::fprintf(stderr, "hardpack %s: %s\n", command->name, e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hardpack %s: %s\n", command.c_str(), e.what());
+    std::fprintf(stderr, "hardpack %s: %s\n", command->name, e.what());
     return 1;
   }
 }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "enumeration/enumeration_document.hpp"
 #include "enumeration_plots.hpp"
@@ -16,17 +17,16 @@ namespace hardpack::cli {
 int merge(const Arguments& args) {
   std::vector<std::string> inputs;
   std::string output_path, csv_path, plots_path;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&](const char* name) { return option_value(args, k, name); };
-    if (a == "-o" || a == "--output") output_path = value("-o");
-    else if (a == "--csv") csv_path = value("--csv");
-    else if (a == "--plots") plots_path = value("--plots");
-    else if (!a.empty() && a[0] == '-') throw ValidationError("unknown option " + a);
-    else inputs.push_back(a);
-  }
-  if (output_path.empty()) throw ValidationError("-o RESULT.json is required");
-  if (inputs.empty()) throw ValidationError("at least one enumeration result to merge is required");
+  CommandLine line("merge");
+  line.argument({.name = "SHARD.json", .help = "the shard results of one enumeration (enumerate --shard i/n, or separate runs of one scene)",
+                 .count = Positional::Count::one_or_more,
+                 .set = [&](const std::string& path) { inputs.push_back(path); }});
+  line.option({.name = "--output", .alias = "-o", .value = "RESULT.json", .help = "the merged result", .required = true,
+               .set = store(output_path)});
+  line.option({.name = "--csv", .value = "FILE", .help = "the table of distinct packings", .set = store(csv_path)});
+  line.option({.name = "--plots", .value = "DIR",
+               .help = "frequency against rank, q2 against phi (PNG, needs python3-matplotlib)", .set = store(plots_path)});
+  line.parse(args);
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();
 

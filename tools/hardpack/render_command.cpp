@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "analysis/contact_network.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "interop/format_dispatch.hpp"
 #include "interop/text_lines.hpp"
@@ -35,35 +36,30 @@ struct RenderOptions {
 
 RenderOptions parse(const Arguments& args) {
   RenderOptions o;
-  std::vector<std::string> files;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&](const char* name) { return option_value(args, k, name); };
-    if (a == "-o" || a == "--output") o.output = value("-o");
-    else if (a == "--from") o.from = packing_format_named(value("--from"));
-    else if (a == "--view") {
-      o.view = value("--view");
-      if (o.view != "projection" && o.view != "slice" && o.view != "both")
-        throw ValidationError("--view: must be projection, slice or both, got '" + o.view + "'");
-    } else if (a == "--contact-tolerance") {
-      const std::string text = value("--contact-tolerance");
-      const auto tolerance = parse_finite(text);
-      if (!tolerance || !(*tolerance > 0)) throw ValidationError("--contact-tolerance: must be a number > 0, got '" + text + "'");
-      o.contact_tolerance = *tolerance;
-    } else if (a == "--max-panels") {
-      const std::string text = value("--max-panels");
-      const auto count = parse_finite(text);
-      if (!count || *count < 1 || *count != std::floor(*count)) throw ValidationError("--max-panels: must be a positive integer, got '" + text + "'");
-      o.max_panels = static_cast<std::size_t>(*count);
-    } else if (!a.empty() && a[0] == '-') throw ValidationError("unknown option " + a);
-    else files.push_back(a);
-  }
-  if (files.size() != 1) throw ValidationError("expected one PACKING file to draw, got " + std::to_string(files.size()));
-  if (o.output.empty()) throw ValidationError("-o PICTURE.png is required");
+  CommandLine line("render");
+  line.describe("2D: disks with their contacts and rattlers; 3D: a shaded projection and a mid-plane slice; an "
+                "enumeration result: a contact sheet of its most frequent distinct packings. Needs python3-matplotlib.");
+  line.argument({.name = "PACKING", .help = "a packing in any format convert reads, or an enumeration result",
+                 .set = store(o.input)});
+  line.option({.name = "--output", .alias = "-o", .value = "PICTURE.png", .help = "the picture (.png, .pdf or .svg)",
+               .required = true, .set = store(o.output)});
+  line.option({.name = "--from", .value = "FMT", .help = "the input format (as convert --from)",
+               .default_shown = "by the extension",
+               .set = [&](const std::string& v) { o.from = packing_format_named(v); }});
+  const Choices<std::string> views = {{"projection", "projection"}, {"slice", "slice"}, {"both", "both"}};
+  line.option({.name = "--view", .value = choice_placeholder(choice_names(views)), .help = "what a 3D picture shows",
+               .default_shown = o.view, .set = [&](const std::string& v) { o.view = choice_value(v, views); }});
+  line.option({.name = "--contact-tolerance", .value = "X",
+               .help = "relative gap of a contact, for files without metrics.contact_tolerance",
+               .default_shown = shown(o.contact_tolerance),
+               .set = [&](const std::string& v) { o.contact_tolerance = number_value(v, positive); }});
+  line.option({.name = "--max-panels", .value = "K", .help = "contact sheet: the K most frequent classes",
+               .default_shown = std::to_string(o.max_panels),
+               .set = [&](const std::string& v) { o.max_panels = static_cast<std::size_t>(integer_value(v, 1)); }});
+  line.parse(args);
   const std::string extension = fs::path(o.output).extension().string();
   if (extension != ".png" && extension != ".pdf" && extension != ".svg")
     throw ValidationError(o.output + ": the picture must be .png, .pdf or .svg");
-  o.input = files[0];
   return o;
 }
 
