@@ -3,7 +3,9 @@
 // (it is followed by an unknown option, which must be the one refused); the options of the usage text
 // before the common parser are all still documented; the defaults --help shows are the library's;
 // the version is CMake's project() version and the revision a commit of this repository; numbers are
-// parsed strictly ("2x", "1e400", "abc" exit 2 naming the option). Every run is under `timeout`.
+// parsed strictly ("2x", "1e400", "abc" exit 2 naming the option); an option that does not apply to
+// the input (convert --box for a LAMMPS dump, analyze --rdf-bins without the radial section) is
+// refused. Every run is under `timeout`.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -272,6 +274,10 @@ TEST_CASE("bad option values, repeats, conflicts and options that do not apply: 
       {{"certify", "p.json", "q.json"}, "unexpected argument q.json"},
       {{"analyze", "p.json", "--only", "contacts", "--rdf-bins", "100"}, "--rdf-bins: does not apply"},
       {{"analyze", "p.json", "--only", "radial", "--triclinic-corners", "all"}, "--triclinic-corners: does not apply"},
+      {{"convert", "a.json", "b.json", "--wrap"}, "--wrap: does not apply to json input"},
+      {{"convert", "a.dump", "b.json", "--box", "2,2,2"}, "--box: does not apply to lammps-dump input"},
+      {{"convert", "a.csv", "b.json", "--xyzd-diameters", "stored"}, "--xyzd-diameters: does not apply to csv input"},
+      {{"convert", "a.json", "b.xyz", "--density", "2"}, "--density: does not apply to extxyz output"},
   };
   for (const Case& c : cases) {
     const Outcome outcome = run(dir, c.args);
@@ -280,6 +286,17 @@ TEST_CASE("bad option values, repeats, conflicts and options that do not apply: 
     CHECK(outcome.status == 2);
     CHECK(outcome.errors.find(c.named) != std::string::npos);
     CHECK(outcome.output.empty());
+  }
+  // Where they apply, they are taken: the run gets as far as reading the (absent) input.
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"convert", (dir / "a.csv").string(), "b.data", "--box", "2,2", "--wrap", "--density", "2"},
+           {"convert", (dir / "a.xyzd").string(), "b.json", "--box", "2,2,2", "--xyzd-diameters", "contact"},
+           {"convert", (dir / "a.dump").string(), "b.json", "--wrap"}}) {
+    const Outcome outcome = run(dir, args);
+    CAPTURE(outcome.errors);
+    CHECK(outcome.status != 0);
+    CHECK(outcome.errors.find("does not apply") == std::string::npos);
+    CHECK(outcome.errors.find(args[1]) != std::string::npos);
   }
   // "--name=value" is the same as "--name value"; after "--" a word that starts with '-' is an argument.
   const Outcome equals = run(dir, {"enumerate", "scene.json", "--trials=4", "--threads=2x"});

@@ -82,6 +82,19 @@ ImportedPacking import_packing(const std::string& path, PackingFormat format, co
   throw std::logic_error("import_packing: unhandled format");
 }
 
+ReadOptionsTaken read_options_taken(PackingFormat format) {
+  switch (format) {
+    case PackingFormat::json: return {};
+    case PackingFormat::lammps_data:
+    case PackingFormat::lammps_dump:
+    case PackingFormat::extended_xyz: return {.wrap = true};
+    case PackingFormat::csv:
+    case PackingFormat::text: return {.box = true, .wrap = true};
+    case PackingFormat::xyzd: return {.box = true, .xyzd_diameters = true};
+  }
+  throw std::logic_error("read_options_taken: unhandled format");
+}
+
 void check_no_overlaps(const ImportedPacking& imported, const std::string& path, double tolerance) {
   const std::vector<Overlap> overlaps = find_overlaps(imported.packing, tolerance);
   if (overlaps.empty()) return;

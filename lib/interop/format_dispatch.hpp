@@ -23,6 +23,14 @@ std::string packing_format_list();
 
 ImportedPacking import_packing(const std::string& path, PackingFormat format, const ReadOptions& options);
 
+// The members of ReadOptions that a format's reader takes: box (text columns, .xyzd), wrap (every
+// format but JSON and .xyzd, which wraps by its convention), xyzd_diameters (.xyzd). Giving another
+// is an error, not an option silently ignored.
+struct ReadOptionsTaken {
+  bool box = false, wrap = false, xyzd_diameters = false;
+};
+ReadOptionsTaken read_options_taken(PackingFormat format);
+
 // Overlaps are errors for a hard-particle packing: throws ValidationError naming the file, the
 // count of pairs whose relative gap is below -tolerance, and the worst pair with where it is in the file.
 void check_no_overlaps(const ImportedPacking& imported, const std::string& path, double tolerance);

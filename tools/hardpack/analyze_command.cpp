@@ -93,7 +93,7 @@ AnalyzeOptions parse(const Arguments& args) {
                .set = [&](const std::string& v) { o.size_classes = static_cast<std::size_t>(integer_value(v, 1, 10000)); }});
   line.option({.name = "--rdf-range", .value = "X", .help = "radial: g(r) up to X contact distances (at most half the box)",
                .default_shown = shown(o.rdf_range),
-               .set = [&](const std::string& v) { o.rdf_range = number_value(v, {1, Interval{}.highest, true, false}); }});
+               .set = [&](const std::string& v) { o.rdf_range = number_value(v, {1, unbounded, true, false}); }});
   line.option({.name = "--rdf-bins", .value = "B", .help = "radial: bins of g(r)", .default_shown = std::to_string(o.rdf_bins),
                .set = [&](const std::string& v) { o.rdf_bins = static_cast<std::size_t>(integer_value(v, 10, 1000000)); }});
   line.option({.name = "--k-gamma-minimum", .value = "cell|sample|W",
@@ -104,7 +104,7 @@ AnalyzeOptions parse(const Arguments& args) {
                  else if (v == "sample") o.k_gamma_minimum = CellMinimum::sample;
                  else {
                    o.k_gamma_minimum = CellMinimum::given;
-                   o.k_gamma_given_minimum = number_value(v, {0, Interval{}.highest});
+                   o.k_gamma_given_minimum = number_value(v, {0, unbounded});
                  }
                }});
   line.option({.name = "--free-volume-directions", .value = "M", .help = "voronoi: directions per particle of the orientational free volume",

@@ -90,13 +90,13 @@ Setter set_to(T& target, T value) {
 // no spaces, no hexadecimal), finite ("1e400", "abc", "3x" are refused).
 
 // An interval of numbers whose ends are open or closed; an infinite end is no bound.
+inline constexpr double unbounded = std::numeric_limits<double>::infinity();
 struct Interval {
-  double lowest = -std::numeric_limits<double>::infinity();
-  double highest = std::numeric_limits<double>::infinity();
+  double lowest = -unbounded, highest = unbounded;
   bool lowest_open = false, highest_open = false;
   std::string text() const;  // "(0, 1)", "> 0", ">= 0"
 };
-inline constexpr Interval positive{0, std::numeric_limits<double>::infinity(), true, false};
+inline constexpr Interval positive{0, unbounded, true, false};
 
 double number_value(const std::string& text, const Interval& allowed = {});
 std::int64_t integer_value(const std::string& text, std::int64_t lowest,

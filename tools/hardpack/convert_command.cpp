@@ -54,6 +54,20 @@ ConvertOptions parse(const Arguments& args) {
   line.option({.name = "--density", .value = "RHO", .help = "the density column of a LAMMPS data file",
                .default_shown = shown(o.density), .set = [&](const std::string& v) { o.density = number_value(v, positive); }});
   line.parse(args);
+  // An option that the input's reader or the output's writer does not take would be silently ignored.
+  if (line.given("--box") || line.given("--wrap") || line.given("--xyzd-diameters")) {
+    const PackingFormat from = o.from ? *o.from : packing_format_of_path(o.input);
+    const ReadOptionsTaken taken = read_options_taken(from);
+    for (const auto& [option, applies] : {std::pair<std::string, bool>{"--box", taken.box}, {"--wrap", taken.wrap},
+                                          {"--xyzd-diameters", taken.xyzd_diameters}})
+      if (line.given(option) && !applies)
+        throw ValidationError(option + ": does not apply to " + packing_format_name(from) + " input");
+  }
+  if (line.given("--density")) {
+    const PackingFormat to = o.to ? *o.to : packing_format_of_path(o.output);
+    if (to != PackingFormat::lammps_data)
+      throw ValidationError("--density: does not apply to " + packing_format_name(to) + " output (lammps-data only)");
+  }
   return o;
 }
 
