@@ -6,7 +6,6 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
-#include <sstream>
 
 #include "analysis/contact_network.hpp"
 #include "analysis_output.hpp"

@@ -2,7 +2,6 @@
 // it decides, else the linear program) and a verdict, as JSON (stdout, or -o FILE) with a one-line
 // summary on stderr.
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>

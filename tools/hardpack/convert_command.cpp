@@ -2,11 +2,11 @@
 // XYZ, CSV and text columns, PackingGeneration's .xyzd), checked for overlaps before anything is written.
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "interop/format_dispatch.hpp"
-#include "interop/text_lines.hpp"
 #include "provenance.hpp"
 #include "scene/scene.hpp"
 

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +14,6 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "interop/format_dispatch.hpp"
-#include "interop/text_lines.hpp"
 #include "io/packing_json.hpp"
 #include "python_scripts.hpp"
 #include "scene/scene.hpp"
