@@ -453,11 +453,11 @@ TEST_CASE("crystal detection: the joint q4-q6-w4 criterion does not find hcp in 
   const json narrow = analyze(dir, packing, {"--only", "order", "--q6-window", "0.001", "--q4-window", "0.005"})["order"]["nearest"];
   CHECK(narrow["hcp_fraction"].get<double>() < q6_only);
   CHECK(narrow["classification"]["q6_tolerance"].get<double>() == 0.001);
-  const Outcome wide = run_cli(dir, {"analyze", packing.string(), "--q6-window", "2"});
+  const hardpack::testing::CliOutcome wide = run_cli(dir, {"analyze", packing.string(), "--q6-window", "2"});
   CHECK(wide.status == 2);
   CHECK(wide.errors.find("--q6-window") != std::string::npos);
   // An angle tolerance below what the contact gaps alone can change counts round-off as relaxed.
-  const Outcome zero = run_cli(dir, {"analyze", packing.string(), "--only", "triclinic", "--triclinic-tolerance", "0"});
+  const hardpack::testing::CliOutcome zero = run_cli(dir, {"analyze", packing.string(), "--only", "triclinic", "--triclinic-tolerance", "0"});
   CHECK(zero.status == 2);
   CHECK(zero.errors.find("--triclinic-tolerance: must be at least") != std::string::npos);
 }
