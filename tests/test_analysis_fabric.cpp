@@ -1,14 +1,16 @@
 // Fabric tensor: the trace identities, the exact fcc tensor, and isotropy of random contact sets
-// within their statistical error. The mean-field size factor against its closed form in the exact
-// moments of the uniform radius distribution.
+// within their statistical error. Göncü et al.'s g_3 (Eqs. 8-9) against values integrated from their
+// definitions, and the shielding constants against Taylor coefficients of the solid angle.
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
 #include "analysis/contact_network.hpp"
 #include "analysis/fabric.hpp"
+#include "analysis/compacity.hpp"
 #include "analysis/fabric_size_factor.hpp"
 #include "core/geometry.hpp"
 #include "support/lattices.hpp"
@@ -82,27 +84,41 @@ TEST_CASE("isotropic random contacts: F = (C/d) I within the statistical error")
   }
 }
 
-TEST_CASE("mean-field size factor: uniform radii of width w against the closed form in exact moments") {
-  // Radii uniform on [1, w]: <a^k> = (w^(k+1) - 1) / ((k + 1) (w - 1)) exactly; the function sees the
-  // midpoints of n equal-probability bins, whose moments differ by O(1/n^2).
-  const std::size_t n = 200000;
-  for (double w : {1.5, 2.0, 3.0}) {
-    CAPTURE(w);
+TEST_CASE("g_3 of uniform radii of width w: Eq. 8 and Eq. 9 against the values integrated from the definitions") {
+  // Radii at the quantiles of the uniform distribution on [2<r>/(w+1), 2w<r>/(w+1)], r_k = F^-1((k + 1/2)/n):
+  // the sums over particles are then a midpoint quadrature of the paper's integrals (error O(1/n^2)).
+  // The reference values were integrated independently of hardpack (REFERENCES.md, Göncü et al. section).
+  struct Row {
+    double w, definition, moments;
+  };
+  const std::size_t n = 100000;
+  for (const Row& row : {Row{1.5, 1.041734, 1.041730}, Row{2, 1.109869, 1.109839}, Row{3, 1.224976, 1.224823},
+                         Row{8, 1.448407, 1.447473}, Row{1000, 1.628507, 1.624982}}) {
+    CAPTURE(row.w);
+    const double lowest = 2 / (row.w + 1), highest = 2 * row.w / (row.w + 1);
     std::vector<double> radii(n);
-    for (std::size_t i = 0; i < n; ++i) radii[i] = 1 + (w - 1) * (i + 0.5) / n;
-    const auto moment = [w](int k) { return (std::pow(w, k + 1) - 1) / ((k + 1) * (w - 1)); };
-    const auto a = [&](int k) { return moment(k) / std::pow(moment(1), k); };
-    const double g3 = (a(3) + 2 * a(4) + a(5)) / (a(3) * (a(2) + 3));
-    const double g2 = (a(2) + a(3)) / (2 * a(2));
-    CHECK(mean_field_fabric_size_factor(3, radii) == doctest::Approx(g3).epsilon(1e-9));
-    CHECK(mean_field_fabric_size_factor(2, radii) == doctest::Approx(g2).epsilon(1e-9));
+    for (std::size_t k = 0; k < n; ++k) radii[k] = 0.01 * (lowest + (highest - lowest) * (k + 0.5) / n);  // any scale
+    CHECK(std::abs(g3_definition(radii) - row.definition) < 1e-5);
+    CHECK(std::abs(g3_moments(radii) - row.moments) < 1e-5);
   }
-  std::vector<double> radii(n);
-  for (std::size_t i = 0; i < n; ++i) radii[i] = 0.01 * (1 + 2.0 * (i + 0.5) / n);  // w = 3, any scale
-  CHECK(mean_field_fabric_size_factor(3, radii) == doctest::Approx(1481.0 / 1225).epsilon(1e-9));
-  CHECK(mean_field_fabric_size_factor(2, radii) == doctest::Approx(14.0 / 13).epsilon(1e-9));
+  CHECK(g3_definition(std::vector<double>(10, 0.3)) == 1.0);
+  CHECK(g3_moments(std::vector<double>(10, 0.3)) == 1.0);
+  CHECK_THROWS_AS(g3_definition({}), std::invalid_argument);
+  CHECK_THROWS_AS(g3_moments({}), std::invalid_argument);
+}
 
-  CHECK(mean_field_fabric_size_factor(3, std::vector<double>(10, 0.3)) == 1.0);
-  CHECK_THROWS_AS(mean_field_fabric_size_factor(4, radii), std::invalid_argument);
-  CHECK_THROWS_AS(mean_field_fabric_size_factor(3, {}), std::invalid_argument);
+TEST_CASE("shielding: Omega(<r>) = 4 pi a_2, and B_2, C_2 are the Taylor coefficients of 4 pi a_2 / Omega") {
+  const ShieldingConstants k = shielding_constants();
+  CHECK(k.a_2 == doctest::Approx(0.0669873).epsilon(1e-6));
+  CHECK(k.b_2 == doctest::Approx(1.0773503).epsilon(1e-7));
+  CHECK(k.c_2 == doctest::Approx(0.2628917).epsilon(1e-7));
+  CHECK(shielded_solid_angle(1) == doctest::Approx(4 * std::numbers::pi * k.a_2).epsilon(1e-15));
+  // Central differences of f(x) = 4 pi a_2 / Omega(x) at x = 1 (step h: errors O(h^2)).
+  const auto f = [&](double x) { return 4 * std::numbers::pi * k.a_2 / shielded_solid_angle(x); };
+  const double h = 1e-3;
+  CHECK((f(1 + h) - f(1 - h)) / (2 * h) == doctest::Approx(k.b_2).epsilon(1e-6));
+  CHECK((f(1 + h) - 2 * f(1) + f(1 - h)) / (2 * h * h) == doctest::Approx(k.c_2).epsilon(1e-5));
+  // A point neighbour of a large sphere shields nothing; a small sphere is half hidden (alpha -> pi/2).
+  CHECK(shielded_solid_angle(1e9) == doctest::Approx(std::numbers::pi * 1e-18).epsilon(1e-8));  // pi (<r>/r)^2
+  CHECK(shielded_solid_angle(0) == doctest::Approx(2 * std::numbers::pi).epsilon(1e-15));
 }

@@ -130,8 +130,9 @@ TEST_CASE("FCC: 12 contacts, isostatic count, fabric, Z(r), q6 and w6, Voronoi o
   CHECK(contacts["nu_r"] == 0.0);
 
   const json& fabric = a["fabric"];
-  CHECK(fabric["g3_moments"] == 1.0);  // exactly, for monodisperse
-  CHECK(fabric["g3_measured"].get<double>() == doctest::Approx(1).epsilon(1e-12));
+  CHECK(fabric["g3_definition"] == 1.0);  // exactly, for monodisperse
+  CHECK(fabric["g3_moments"] == 1.0);
+  CHECK(fabric["trace_F_V_over_nu_C"].get<double>() == doctest::Approx(1).epsilon(1e-12));
   CHECK(fabric["trace_F"].get<double>() == doctest::Approx(12).epsilon(1e-12));
   for (int k = 0; k < 9; ++k)  // isotropic: F = (C / 3) I
     CHECK(fabric["number_fabric"][k].get<double>() == doctest::Approx(k % 4 == 0 ? 4.0 : 0.0).epsilon(1e-12));
@@ -308,16 +309,24 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
   CHECK(class_sum == doctest::Approx(ends / n).epsilon(1e-14));
   CHECK(classes["C"][1].get<double>() > classes["C"][0].get<double>());  // large spheres touch more
 
-  // tr F_V = (1/V) sum_p V_p z_p over the backbone, = g3 nu C with g3 as measured.
+  // tr F_V = (1/V) sum_p V_p z_p over the backbone; trace_F_V_over_nu_C is tr F_V / (nu C).
   const json& fabric = a["fabric"];
   const double trace = weighted_ends / packing.box_volume();
   CHECK(fabric["trace_F_V"].get<double>() == doctest::Approx(trace).epsilon(1e-12));
-  CHECK(fabric["g3_measured"].get<double>() * packing.packing_fraction() * (ends / n) == doctest::Approx(trace).epsilon(1e-12));
-  // g3 from the size moments A_k = <a^k> / <a>^k of the two species (radii a and 1.4 a, half each):
-  // g3 = (A3 + 2 A4 + A5) / (A3 (A2 + 3)).
-  const auto moment = [](int k) { return 0.5 * (1 + std::pow(1.4, k)) / std::pow(0.5 * (1 + 1.4), k); };
-  const double g3 = (moment(3) + 2 * moment(4) + moment(5)) / (moment(3) * (moment(2) + 3));
-  CHECK(fabric["g3_moments"].get<double>() == doctest::Approx(g3).epsilon(1e-12));
+  CHECK(fabric["trace_F_V_over_nu_C"].get<double>() * packing.packing_fraction() * (ends / n) == doctest::Approx(trace).epsilon(1e-12));
+  // Göncü et al. Eq. 8 for two species (radii a and 1.4 a, half each), x = r/<r>, sin alpha = 1/(x + 1):
+  // g3 = <x^3/Omega> / (<x^3> <1/Omega>); Eq. 9 in the moments A_k = <x^k>.
+  const auto solid_angle = [](double x) { return 2 * std::numbers::pi * (1 - std::cos(std::asin(1 / (x + 1)))); };
+  const double small = 1 / 1.2, large = 1.4 / 1.2;
+  const double g3 = 0.5 * (std::pow(small, 3) / solid_angle(small) + std::pow(large, 3) / solid_angle(large)) /
+                    (0.5 * (std::pow(small, 3) + std::pow(large, 3)) * 0.5 * (1 / solid_angle(small) + 1 / solid_angle(large)));
+  CHECK(fabric["g3_definition"].get<double>() == doctest::Approx(g3).epsilon(1e-12));
+  const double a2 = (1 - std::sqrt(3.0) / 2) / 2, b2 = std::sqrt(3.0) / (24 * a2), c2 = b2 * (b2 - 5.0 / 6);
+  const auto moment = [&](int k) { return 0.5 * (std::pow(small, k) + std::pow(large, k)); };
+  const double g3_moments = (1 - b2 + c2 + (b2 - 2 * c2) * moment(4) / moment(3) + c2 * moment(5) / moment(3)) /
+                            (1 + c2 * (moment(2) - 1));
+  CHECK(fabric["g3_moments"].get<double>() == doctest::Approx(g3_moments).epsilon(1e-12));
+  CHECK(fabric["g3_definition_nu_C"].get<double>() == doctest::Approx(g3 * packing.packing_fraction() * ends / n).epsilon(1e-12));
 
   // Unequal radii: W_min is the sample's smallest cell; k from the moments of the cell volumes.
   const json& k_gamma = a["voronoi"]["k_gamma_fit"];

@@ -1,5 +1,7 @@
 // analyze, section "fabric": the fabric tensors of the backbone's contacts and the trace relation
-// F_V = g3 nu C, with g3 measured and predicted from the moments of the radius distribution.
+// tr F_V = g_3 nu C of Göncü, Durán and Luding (2010, Eq. 7), with g_3 from the radii by its definition
+// (their Eq. 8) and by its moment approximation (their Eq. 9). tr F_V / (nu C) is reported beside them:
+// it is the measured g_3, so tr F_V = (tr F_V / (nu C)) nu C is an identity, not a check.
 #include <cmath>
 #include <vector>
 
@@ -15,32 +17,40 @@ SectionReport analyze_fabric(const AnalysisInput& input) {
   const Fabric fabric = compute_fabric(packing, input.network, {.exclude_rattlers = true});
   const double nu = packing.packing_fraction();
   const double c = 2.0 * input.network.backbone_contacts / packing.size();  // C = M4 / N
-  const double measured = fabric.volume_trace / (nu * c);
-  const double predicted = mean_field_fabric_size_factor(packing.dimension, packing.radii);
-  // The same over the backbone alone (nu*, C* and the backbone's radii): rattlers, mostly small
-  // particles, are what the mean field does not know about.
   std::vector<double> backbone_radii;
   for (std::size_t p = 0; p < packing.size(); ++p)
     if (!input.network.rattler[p]) backbone_radii.push_back(packing.radii[p]);
-  const double predicted_backbone =
-      backbone_radii.empty() ? std::nan("") : mean_field_fabric_size_factor(packing.dimension, backbone_radii);
 
   SectionReport report;
-  report.summary = {
-      {"volume_fabric", fabric.volume_tensor},
-      {"trace_F_V", fabric.volume_trace},
-      {"number_fabric", fabric.number_tensor},
-      {"number_fabric_eigenvalues", fabric.eigenvalues},
-      {"trace_F", fabric.number_trace},
-      {"nu", nu},
-      {"C", c},
-      {"g3_nu_C", predicted * nu * c},
-      {"g3_measured", measured},
-      {"g3_moments", predicted},
-      {"g3_relative_difference", measured / predicted - 1},
-      {"backbone", {{"nu_star", fabric.packing_fraction}, {"C_star", fabric.mean_coordination},
-                    {"g3_measured", fabric.size_factor}, {"g3_moments", predicted_backbone}}},
-  };
+  nlohmann::json& s = report.summary;
+  s = {{"volume_fabric", fabric.volume_tensor},
+       {"trace_F_V", fabric.volume_trace},
+       {"number_fabric", fabric.number_tensor},
+       {"number_fabric_eigenvalues", fabric.eigenvalues},
+       {"trace_F", fabric.number_trace},
+       {"nu", nu},
+       {"C", c},
+       {"trace_F_V_over_nu_C", fabric.volume_trace / (nu * c)}};
+  nlohmann::json backbone = {{"nu_star", fabric.packing_fraction},
+                             {"C_star", fabric.mean_coordination},
+                             {"trace_F_V_over_nu_star_C_star", fabric.size_factor}};
+  if (packing.dimension != 3) {
+    report.skipped.push_back("g3: Göncü et al. (2010) Eqs. 8-9 are for spheres (3D)");
+    s["backbone"] = backbone;
+    return report;
+  }
+  const double definition = g3_definition(packing.radii), moments = g3_moments(packing.radii);
+  s["g3_definition"] = definition;
+  s["g3_moments"] = moments;
+  s["g3_definition_nu_C"] = definition * nu * c;  // Eq. 7's tr F_V
+  s["g3_moments_nu_C"] = moments * nu * c;
+  s["relative_difference_definition"] = fabric.volume_trace / (definition * nu * c) - 1;
+  s["relative_difference_moments"] = fabric.volume_trace / (moments * nu * c) - 1;
+  // The same radius averages over the backbone alone: rattlers, mostly small particles, are one of
+  // the causes of the remaining difference that the paper names.
+  backbone["g3_definition"] = backbone_radii.empty() ? std::nan("") : g3_definition(backbone_radii);
+  backbone["g3_moments"] = backbone_radii.empty() ? std::nan("") : g3_moments(backbone_radii);
+  s["backbone"] = backbone;
   return report;
 }
 
