@@ -308,6 +308,22 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
   for (std::size_t k = 0; k < 2; ++k) class_sum += classes["count"][k].get<double>() * classes["C"][k].get<double>() / n;
   CHECK(class_sum == doctest::Approx(ends / n).epsilon(1e-14));
   CHECK(classes["C"][1].get<double>() > classes["C"][0].get<double>());  // large spheres touch more
+  // Göncü et al. Eqs. 5-6: c_s(C) = a_2 C / (1 - C_2 + C_2 r^_2), C(r) = 4 pi c_s / Omega(r); per class
+  // (one radius each) the measured compacity C(r) Omega(r) / (4 pi).
+  {
+    const double a2 = (1 - std::sqrt(3.0) / 2) / 2, b2 = std::sqrt(3.0) / (24 * a2), c2 = b2 * (b2 - 5.0 / 6);
+    const double mean = 1.2, r2 = 0.5 * (1 + 1.4 * 1.4) / (mean * mean);
+    const double c_s = a2 * (ends / n) / (1 - c2 + c2 * r2);
+    CHECK(contacts["compacity"]["c_s_C"].get<double>() == doctest::Approx(c_s).epsilon(1e-12));
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double x = (k == 0 ? 1.0 : 1.4) / mean;
+      const double omega = 2 * std::numbers::pi * (1 - std::cos(std::asin(1 / (x + 1))));
+      CHECK(classes["r_over_mean_r"][k].get<double>() == doctest::Approx(x).epsilon(1e-12));
+      CHECK(classes["C_predicted"][k].get<double>() == doctest::Approx(4 * std::numbers::pi * c_s / omega).epsilon(1e-12));
+      CHECK(classes["compacity"][k].get<double>() ==
+            doctest::Approx(classes["C"][k].get<double>() * omega / (4 * std::numbers::pi)).epsilon(1e-12));
+    }
+  }
 
   // tr F_V = (1/V) sum_p V_p z_p over the backbone; trace_F_V_over_nu_C is tr F_V / (nu C).
   const json& fabric = a["fabric"];

@@ -1,6 +1,6 @@
 #pragma once
-// The shielding geometry of Göncü, Durán and Luding (Acta Mech. 2010, Eqs. 5-6, after Durán et al.):
-// a sphere of radius r whose neighbours all have the mean radius <r>. 3D only.
+// The shielding geometry and compacity of Göncü, Durán and Luding (Acta Mech. 2010, Eqs. 5-6, after
+// Durán et al.): a sphere of radius r whose neighbours all have the mean radius <r>. 3D only.
 #include <vector>
 
 namespace hardpack {
@@ -17,5 +17,17 @@ struct ShieldingConstants {
   double a_2, b_2, c_2;
 };
 ShieldingConstants shielding_constants();
+
+// Their Eq. 6: the compacity (shielded fraction of a particle's surface, taken independent of r) for
+// which C(r) = 4 pi c_s / Omega(r) (Eq. 5) averages to the coordination C over the radii, with
+// 4 pi / Omega in the quadratic approximation: c_s(C) = a_2 C / (1 - C_2 + C_2 r^_2), r^_2 = <r^2>/<r>^2
+// over the radii given (all particles'). Throws std::invalid_argument for no radii.
+double compacity(double coordination, const std::vector<double>& radii);
+
+// Their Eq. 5: C(r) = 4 pi c_s / Omega(r), x = r/<r>.
+double predicted_coordination(double compacity, double x);
+
+// The compacity of one particle with z contacts: z Omega(x) / (4 pi) (Eq. 5 solved for c_s).
+double particle_compacity(int contacts, double x);
 
 }  // namespace hardpack

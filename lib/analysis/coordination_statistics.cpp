@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "analysis/compacity.hpp"
 #include "core/geometry.hpp"
 
 namespace hardpack {
@@ -54,6 +55,38 @@ std::vector<double> normalised_histogram(const std::vector<int>& values, const s
   }
   for (double& h : histogram) h = total > 0 ? h / total : nan;
   return histogram;
+}
+
+// The 3D compacity members, per class as class means (NaN for a class without particles to average).
+void add_compacity(const Packing& packing, const std::vector<std::size_t>& size_class,
+                   const std::vector<std::uint8_t>& backbone, CoordinationStatistics& s) {
+  s.compacity = compacity(s.coordination, packing.radii);
+  s.backbone_compacity = compacity(s.backbone_coordination, packing.radii);
+  double mean = 0;
+  for (double r : packing.radii) mean += r / packing.size();
+  const std::size_t classes = s.class_count.size();
+  std::vector<double> x_sum(classes, 0.0), predicted(classes, 0.0), predicted_backbone(classes, 0.0),
+      measured(classes, 0.0), measured_backbone(classes, 0.0), backbone_count(classes, 0.0);
+  for (std::size_t p = 0; p < packing.size(); ++p) {
+    const std::size_t k = size_class[p];
+    const double x = packing.radii[p] / mean, shielded = particle_compacity(s.backbone_contacts[p], x);
+    x_sum[k] += x;
+    predicted[k] += predicted_coordination(s.compacity, x);
+    measured[k] += shielded;
+    if (!backbone[p]) continue;
+    backbone_count[k] += 1;
+    predicted_backbone[k] += predicted_coordination(s.backbone_compacity, x);
+    measured_backbone[k] += shielded;
+  }
+  const auto mean_of = [](double sum, double count) { return count > 0 ? sum / count : nan; };
+  for (std::size_t k = 0; k < classes; ++k) {
+    const double count = static_cast<double>(s.class_count[k]);
+    s.class_mean_relative_radius.push_back(mean_of(x_sum[k], count));
+    s.class_predicted_coordination.push_back(mean_of(predicted[k], count));
+    s.class_compacity.push_back(mean_of(measured[k], count));
+    s.class_predicted_backbone_coordination.push_back(mean_of(predicted_backbone[k], backbone_count[k]));
+    s.class_backbone_compacity.push_back(mean_of(measured_backbone[k], backbone_count[k]));
+  }
 }
 
 }  // namespace
@@ -113,6 +146,8 @@ CoordinationStatistics compute_coordination_statistics(const Packing& packing, c
     s.class_backbone_coordination.push_back(backbone_count[k] > 0 ? ends[k] / backbone_count[k] : nan);
     s.class_rattler_fraction.push_back(count > 0 ? 1 - backbone_count[k] / count : nan);
   }
+  s.compacity = s.backbone_compacity = nan;
+  if (packing.dimension == 3 && n > 0) add_compacity(packing, size_class, backbone, s);
   return s;
 }
 

@@ -42,6 +42,11 @@ struct CoordinationStatistics {
   std::vector<double> class_coordination;           // C(r)
   std::vector<double> class_backbone_coordination;  // C*(r); NaN for a class without backbone particles
   std::vector<double> class_rattler_fraction;
+  // 3D only (NaN and empty in 2D):
+  double compacity, backbone_compacity;  // c_s(C), c_s(C*)
+  std::vector<double> class_mean_relative_radius;                                     // mean x_p
+  std::vector<double> class_predicted_coordination, class_predicted_backbone_coordination;  // Eq. 5
+  std::vector<double> class_compacity, class_backbone_compacity;                      // measured
 };
 
 CoordinationStatistics compute_coordination_statistics(const Packing& packing, const ContactNetwork& network,

@@ -1,4 +1,5 @@
-// analyze, section "contacts": contact network, rattlers, coordination, P(z), isostaticity and C(r).
+// analyze, section "contacts": contact network, rattlers, coordination, P(z), isostaticity, C(r), and
+// (3D) the compacity c_s and the C(r) it predicts (Göncü, Durán and Luding 2010, Eqs. 5-6).
 #include <numeric>
 
 #include "analysis/coordination_statistics.hpp"
@@ -67,6 +68,20 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
   classes.add("C", s.class_coordination);
   classes.add("C_star", s.class_backbone_coordination);
   classes.add("rattler_fraction", s.class_rattler_fraction);
+  if (packing.dimension == 3) {  // Göncü et al. Eqs. 5-6
+    report.summary["compacity"] = {{"c_s_C", s.compacity}, {"c_s_C_star", s.backbone_compacity}};
+    nlohmann::json& by_class = report.summary["size_classes"];
+    by_class["r_over_mean_r"] = s.class_mean_relative_radius;
+    by_class["C_predicted"] = s.class_predicted_coordination;
+    by_class["C_star_predicted"] = s.class_predicted_backbone_coordination;
+    by_class["compacity"] = s.class_compacity;
+    by_class["compacity_star"] = s.class_backbone_compacity;
+    classes.add("r_over_mean_r", s.class_mean_relative_radius);
+    classes.add("C_predicted", s.class_predicted_coordination);
+    classes.add("C_star_predicted", s.class_predicted_backbone_coordination);
+    classes.add("compacity", s.class_compacity);
+    classes.add("compacity_star", s.class_backbone_compacity);
+  }
   report.tables = {std::move(particles), std::move(distribution), std::move(classes)};
   return report;
 }
