@@ -1,5 +1,6 @@
-// Contact network: exact lattices at contact, rattler cascades, agreement with a brute-force search,
-// and a jammed packing made by another code.
+// Contact network: exact lattices at contact, rattler cascades and the two rattler rules (C, C*,
+// phi_r, nu* worked by hand), agreement with a brute-force search, and a jammed packing made by
+// another code.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -16,6 +17,8 @@
 #include <vector>
 
 #include "analysis/contact_network.hpp"
+#include "analysis/coordination_statistics.hpp"
+#include "analysis/fabric.hpp"
 #include "core/geometry.hpp"
 #include "support/brute_force_overlap.hpp"
 #include "support/lattices.hpp"
@@ -116,16 +119,18 @@ TEST_CASE("boxes smaller than two diameters: every periodic image of a contact c
   }
 }
 
-TEST_CASE("rattler removal cascades") {
-  // Triangular crystal with one vacancy; inside the hole a disk B touches two crystal disks and a
-  // smaller disk A, which touches nothing else. A has 1 < d + 1 contacts: a rattler. B has 3 = d + 1
-  // contacts, but only 2 once A is gone: a rattler as well. The crystal around stays rigid.
+// Triangular crystal with one vacancy; inside the hole a disk B touches two crystal disks and a
+// smaller disk A, which touches nothing else. A has 1 < d + 1 contacts: a rattler. B has 3 = d + 1
+// contacts, but only 2 once A is gone: a rattler as well when they are removed iteratively, not when
+// they are counted once. The crystal around stays rigid. The crystal's sites come first, then B, A.
+namespace {
+
+Packing vacancy_with_rattler_pair() {
   Packing packing = triangular(6, 4);
   const std::size_t vacancy = 14;
   const double centre[2] = {packing.positions[2 * vacancy], packing.positions[2 * vacancy + 1]};
   packing.positions.erase(packing.positions.begin() + 2 * vacancy, packing.positions.begin() + 2 * vacancy + 2);
   packing.radii.erase(packing.radii.begin() + vacancy);
-  const std::size_t crystal_sites = packing.size();
 
   // The vacancy's neighbours at angles 0 and 60 degrees lie at distance 1 from its centre; B sits on
   // the 30-degree bisector at distance t with |B - neighbour| = 0.5 + r_B.
@@ -139,8 +144,14 @@ TEST_CASE("rattler removal cascades") {
   }
   packing.radii.push_back(r_b);
   packing.radii.push_back(r_a);
-  const std::size_t b = crystal_sites, a = crystal_sites + 1;
+  return packing;
+}
 
+}  // namespace
+
+TEST_CASE("rattler removal cascades") {
+  const Packing packing = vacancy_with_rattler_pair();
+  const std::size_t crystal_sites = packing.size() - 2, b = crystal_sites, a = crystal_sites + 1;
   const auto network = contacts_of(packing);
   CHECK(network.coordination[b] == 3);
   CHECK(network.coordination[a] == 1);
@@ -153,6 +164,44 @@ TEST_CASE("rattler removal cascades") {
   CHECK(network.contacts.size() == network.backbone_contacts + 3);
   CHECK(network.isostatic_contacts == 2 * (crystal_sites - 1) + 1);
   CHECK(network.backbone_coordination == doctest::Approx(2.0 * network.backbone_contacts / crystal_sites));
+}
+
+TEST_CASE("rattlers counted once (Göncü et al.) and removed iteratively: C, C*, phi_r, nu*, and the fabric") {
+  const Packing packing = vacancy_with_rattler_pair();
+  const std::size_t crystal_sites = packing.size() - 2, b = crystal_sites, a = crystal_sites + 1;
+  const double n = packing.size();
+  const auto network = contacts_of(packing);
+  // Crystal-crystal contacts (both ends count under either rule), B's two with the crystal, B-A.
+  const double crystal_contacts = 3 * (crystal_sites + 1) - 6;
+  const double area_a = hardpack::ball_volume(2, packing.radii[a]), area_b = hardpack::ball_volume(2, packing.radii[b]);
+  struct Expected {
+    hardpack::RattlerRule rule;
+    double rattlers, contact_ends, rattler_area;
+  };
+  // once: A alone is a rattler; B's ends count, its contact with A included (M4 gains 2 * 2 + 1 ends).
+  for (const Expected& e : {Expected{hardpack::RattlerRule::once, 1, 2 * crystal_contacts + 5, area_a},
+                            Expected{hardpack::RattlerRule::iterative, 2, 2 * crystal_contacts, area_a + area_b}}) {
+    CAPTURE(static_cast<int>(e.rule));
+    const hardpack::RattlerClassification r = hardpack::classify_rattlers(packing, network, e.rule);
+    CHECK(r.rattlers == e.rattlers);
+    CHECK(r.rattler[a] == 1);
+    CHECK(r.rattler[b] == (e.rule == hardpack::RattlerRule::iterative));
+    const hardpack::CoordinationStatistics s = hardpack::compute_coordination_statistics(packing, network, {.rattlers = e.rule});
+    CHECK(s.rattler_rule == e.rule);
+    CHECK(s.backbone_contact_ends == e.contact_ends);
+    CHECK(s.coordination == doctest::Approx(e.contact_ends / n).epsilon(1e-15));
+    CHECK(s.backbone_coordination == doctest::Approx(e.contact_ends / (n - e.rattlers)).epsilon(1e-15));
+    CHECK(s.rattler_fraction == doctest::Approx(e.rattlers / n).epsilon(1e-15));
+    CHECK(s.rattler_packing_fraction == doctest::Approx(e.rattler_area / packing.box_volume()).epsilon(1e-14));
+    CHECK(s.backbone_packing_fraction ==
+          doctest::Approx(packing.packing_fraction() - e.rattler_area / packing.box_volume()).epsilon(1e-14));
+    CHECK(s.backbone_contacts[b] == (e.rule == hardpack::RattlerRule::once ? 3 : 0));
+    CHECK(s.backbone_contacts[a] == 0);
+    // tr F over the counted particles is C*; the fabric counts the same contact ends.
+    const hardpack::Fabric fabric = hardpack::compute_fabric(packing, network, {.rattlers = &r});
+    CHECK(fabric.contact_ends == e.contact_ends);
+    CHECK(fabric.number_trace == doctest::Approx(s.backbone_coordination).epsilon(1e-14));
+  }
 }
 
 TEST_CASE("no backbone: everything is a rattler, backbone coordination is undefined") {

@@ -37,7 +37,8 @@ TEST_CASE("monodisperse: tr F = C and tr F_V = nu C to round-off") {
     CHECK(fabric.volume_trace == doctest::Approx(p.packing_fraction() * network.mean_coordination).epsilon(1e-12));
     CHECK(std::abs(fabric.size_factor - 1) < 1e-12);
 
-    const Fabric backbone = compute_fabric(p, network, {.exclude_rattlers = true});
+    const RattlerClassification iterative = classify_rattlers(p, network, RattlerRule::iterative);
+    const Fabric backbone = compute_fabric(p, network, {.rattlers = &iterative});
     CHECK(std::abs(backbone.number_trace - network.backbone_coordination) < 1e-12);
   }
 }

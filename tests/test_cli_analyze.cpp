@@ -84,8 +84,9 @@ json analyze(const TemporaryDirectory& dir, const fs::path& packing, std::vector
 }
 
 // Independent contact network: all pairs through the nearest image, then rattlers (fewer than d + 1
-// contacts to the particles left) removed until none is left. Per particle, its backbone contacts.
-std::vector<int> brute_force_backbone_contacts(const Packing& packing, double tolerance) {
+// contacts) counted once (Göncü et al.: every contact of the others counts), or removed until none
+// is left (only contacts among the others count). Per particle, its counted contacts (0: rattler).
+std::vector<int> brute_force_backbone_contacts(const Packing& packing, double tolerance, bool iterative = true) {
   const std::size_t n = packing.size();
   std::vector<std::vector<std::size_t>> neighbours(n);
   for (std::size_t i = 0; i < n; ++i)
@@ -100,13 +101,15 @@ std::vector<int> brute_force_backbone_contacts(const Packing& packing, double to
     for (std::size_t j : neighbours[i]) c += present[j];
     return c;
   };
-  for (bool removed = true; removed;) {
+  for (bool removed = true; removed && iterative;) {
     removed = false;
     for (std::size_t i = 0; i < n; ++i)
       if (present[i] && count(i) < packing.dimension + 1) present[i] = false, removed = true;
   }
+  for (std::size_t i = 0; i < n && !iterative; ++i) present[i] = neighbours[i].size() >= packing.dimension + 1u;
   std::vector<int> contacts(n, 0);
-  for (std::size_t i = 0; i < n; ++i) contacts[i] = present[i] ? count(i) : 0;
+  for (std::size_t i = 0; i < n; ++i)
+    contacts[i] = present[i] ? (iterative ? count(i) : static_cast<int>(neighbours[i].size())) : 0;
   return contacts;
 }
 
@@ -285,7 +288,7 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
   CAPTURE(generated.errors);
   REQUIRE(generated.status == 0);
   const Packing packing = hardpack::load_packing(packing_path.string());
-  const json a = analyze(dir, packing_path, {"--per-particle"});
+  const json a = analyze(dir, packing_path, {"--per-particle", "--rattlers", "iterative"});
   const double tolerance = a["tolerances"]["contact_gap"];
   CHECK(a["tolerances"]["contact_gap_source"] == "packing file (metrics.contact_tolerance)");
 
@@ -298,6 +301,7 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
     weighted_ends += hardpack::ball_volume(3, packing.radii[p]) * backbone[p];
   }
   const json& contacts = a["contacts"];
+  CHECK(contacts["rattler_rule"] == "iterative");
   CHECK(contacts["C"].get<double>() == doctest::Approx(ends / n).epsilon(1e-14));
   CHECK(contacts["C_star"].get<double>() == doctest::Approx(ends / backbone_particles).epsilon(1e-14));
   CHECK(contacts["rattler_fraction"].get<double>() == doctest::Approx(1 - backbone_particles / n).epsilon(1e-14));
@@ -343,6 +347,30 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
                             (1 + c2 * (moment(2) - 1));
   CHECK(fabric["g3_moments"].get<double>() == doctest::Approx(g3_moments).epsilon(1e-12));
   CHECK(fabric["g3_definition_nu_C"].get<double>() == doctest::Approx(g3 * packing.packing_fraction() * ends / n).epsilon(1e-12));
+
+  // Rattlers counted once (the default): C, C*, phi_r, nu* and tr F_V against the brute-force count.
+  {
+    const json once = analyze(dir, packing_path, {"--only", "contacts,fabric"});
+    const std::vector<int> counted = brute_force_backbone_contacts(packing, tolerance, false);
+    double once_ends = 0, once_particles = 0, once_volume = 0, once_weighted = 0;
+    for (std::size_t p = 0; p < packing.size(); ++p) {
+      const double volume = hardpack::ball_volume(3, packing.radii[p]);
+      once_ends += counted[p];
+      once_particles += counted[p] > 0;
+      once_volume += counted[p] > 0 ? volume : 0;
+      once_weighted += volume * counted[p];
+    }
+    CHECK(once["contacts"]["rattler_rule"] == "once");
+    CHECK(once["contacts"]["C"].get<double>() == doctest::Approx(once_ends / n).epsilon(1e-14));
+    CHECK(once["contacts"]["C_star"].get<double>() == doctest::Approx(once_ends / once_particles).epsilon(1e-14));
+    CHECK(once["contacts"]["rattler_fraction"].get<double>() == doctest::Approx(1 - once_particles / n).epsilon(1e-14));
+    CHECK(once["contacts"]["nu_star"].get<double>() == doctest::Approx(once_volume / packing.box_volume()).epsilon(1e-12));
+    CHECK(once["fabric"]["C"].get<double>() == doctest::Approx(once_ends / n).epsilon(1e-14));
+    CHECK(once["fabric"]["trace_F_V"].get<double>() == doctest::Approx(once_weighted / packing.box_volume()).epsilon(1e-12));
+    // A particle held only through rattlers is one more rattler when they are removed iteratively.
+    CHECK(once_particles >= backbone_particles);
+    CHECK(once["contacts"]["isostatic"] == contacts["isostatic"]);  // always the iterative backbone
+  }
 
   // Unequal radii: W_min is the sample's smallest cell; k from the moments of the cell volumes.
   const json& k_gamma = a["voronoi"]["k_gamma_fit"];
@@ -439,7 +467,7 @@ TEST_CASE("bad input: exit 2 naming the problem; overlaps and small N warn and s
   CHECK(unknown.errors.find("voronio") != std::string::npos);
   for (const std::vector<std::string>& option : std::vector<std::vector<std::string>>{
            {"--triclinic-corners", "some"}, {"--triclinic-tolerance", "-0.1"}, {"--k-gamma-minimum", "least"},
-           {"--free-volume-directions", "0"}}) {
+           {"--free-volume-directions", "0"}, {"--rattlers", "some"}}) {
     const Outcome rejected = run_cli(dir, {"analyze", cases[0].path, option[0], option[1]});
     CHECK(rejected.status == 2);
     CHECK(rejected.errors.find(option[0]) != std::string::npos);

@@ -98,6 +98,17 @@ ContactNetwork compute_contact_network(const Packing& packing, const ContactNetw
   return network;
 }
 
+RattlerClassification classify_rattlers(const Packing& packing, const ContactNetwork& network, RattlerRule rule) {
+  if (network.coordination.size() != packing.size() || network.rattler.size() != packing.size())
+    throw std::invalid_argument("rattlers: the contact network must belong to the packing");
+  RattlerClassification result{rule, network.rattler, network.rattlers};
+  if (rule == RattlerRule::once) {
+    for (std::size_t p = 0; p < packing.size(); ++p) result.rattler[p] = network.coordination[p] < packing.dimension + 1;
+    result.rattlers = static_cast<std::size_t>(std::count(result.rattler.begin(), result.rattler.end(), 1));
+  }
+  return result;
+}
+
 std::vector<Overlap> find_overlaps(const Packing& packing, double tolerance) {
   if (!(tolerance >= 0) || !(tolerance < 1))
     throw std::invalid_argument("find_overlaps: tolerance must lie in [0, 1), got " + std::to_string(tolerance));

@@ -1,6 +1,6 @@
 #pragma once
-// Contact network of a packing: contacts by relative gap, rattlers removed iteratively, coordination
-// and the isostatic count. One compute(), plain array results.
+// Contact network of a packing: contacts by relative gap, rattlers removed iteratively (or counted
+// once, as Göncü et al. do), coordination and the isostatic count. One compute(), plain array results.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -33,6 +33,26 @@ struct ContactNetwork {
 
 // Rattlers: particles with fewer than d + 1 contacts to non-rattlers, removed until none is left.
 ContactNetwork compute_contact_network(const Packing& packing, const ContactNetworkOptions& options);
+
+// Two rules for rattlers. once: Göncü, Durán and Luding (2010, Sec. 3) count contacts in one pass:
+// a particle with fewer than d + 1 contacts (their "fewer than four", 3D) is a rattler, and a
+// non-rattler's contacts all count, those with rattlers included (their M_4, "total number of
+// contacts of particles with at least 4 contacts"). iterative: the network's rule above, rattlers
+// removed until none is left, and only contacts between non-rattlers count (the mechanical
+// backbone; a particle held only through rattlers becomes one).
+enum class RattlerRule { once, iterative };
+
+struct RattlerClassification {
+  RattlerRule rule;
+  std::vector<std::uint8_t> rattler;  // per particle
+  std::size_t rattlers = 0;
+  // Whether the end at particle p of a contact between p and other counts.
+  bool counts(std::uint32_t p, std::uint32_t other) const {
+    return !rattler[p] && (rule == RattlerRule::once || !rattler[other]);
+  }
+};
+
+RattlerClassification classify_rattlers(const Packing& packing, const ContactNetwork& network, RattlerRule rule);
 
 // Pairs whose relative gap is below -tolerance (i.e. overlap by more than tolerance * sigma_ij), found
 // with a cell list. For input validation; tests use an independent brute-force check.

@@ -98,14 +98,16 @@ CoordinationStatistics compute_coordination_statistics(const Packing& packing, c
     throw std::invalid_argument("coordination statistics: the contact network must belong to the packing");
   if (options.size_classes == 0) throw std::invalid_argument("coordination statistics: size_classes must be positive");
 
+  const RattlerClassification rattlers = classify_rattlers(packing, network, options.rattlers);
   CoordinationStatistics s;
   s.particles = n;
-  s.backbone_particles = network.backbone_particles;
+  s.backbone_particles = n - rattlers.rattlers;
+  s.rattler_rule = rattlers.rule;
+  s.rattler = rattlers.rattler;
   s.backbone_contacts.assign(n, 0);
   for (const Contact& c : network.contacts) {
-    if (network.rattler[c.i] || network.rattler[c.j]) continue;
-    ++s.backbone_contacts[c.i];
-    ++s.backbone_contacts[c.j];
+    s.backbone_contacts[c.i] += rattlers.counts(c.i, c.j);
+    s.backbone_contacts[c.j] += rattlers.counts(c.j, c.i);
   }
   for (std::size_t p = 0; p < n; ++p) {
     s.contact_ends += network.coordination[p];
@@ -118,7 +120,7 @@ CoordinationStatistics compute_coordination_statistics(const Packing& packing, c
 
   double rattler_volume = 0;
   for (std::size_t p = 0; p < n; ++p)
-    if (network.rattler[p]) rattler_volume += ball_volume(packing.dimension, packing.radii[p]);
+    if (s.rattler[p]) rattler_volume += ball_volume(packing.dimension, packing.radii[p]);
   s.packing_fraction = packing.packing_fraction();
   s.rattler_packing_fraction = rattler_volume / packing.box_volume();
   s.backbone_packing_fraction = s.packing_fraction - s.rattler_packing_fraction;
@@ -126,7 +128,7 @@ CoordinationStatistics compute_coordination_statistics(const Packing& packing, c
   const int most = n > 0 ? *std::max_element(network.coordination.begin(), network.coordination.end()) : 0;
   const std::vector<std::uint8_t> everyone(n, 1);
   std::vector<std::uint8_t> backbone(n);
-  for (std::size_t p = 0; p < n; ++p) backbone[p] = !network.rattler[p];
+  for (std::size_t p = 0; p < n; ++p) backbone[p] = !s.rattler[p];
   s.contact_distribution = normalised_histogram(network.coordination, everyone, most + 1);
   s.backbone_contact_distribution = normalised_histogram(s.backbone_contacts, backbone, most + 1);
 

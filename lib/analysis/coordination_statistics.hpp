@@ -4,6 +4,7 @@
 // and volume, the distribution P(z) and the contact number per size class C(r). One compute(), plain
 // array results.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "analysis/contact_network.hpp"
@@ -15,11 +16,15 @@ struct CoordinationStatisticsOptions {
   // Size classes: each distinct radius is its own class when there are at most this many (equal to a
   // relative 1e-9); otherwise this many classes of equal width in r between the smallest and largest.
   std::size_t size_classes = 10;
+  // Which particles are rattlers and which contacts count (analysis/contact_network.hpp): the paper's
+  // single pass by default.
+  RattlerRule rattlers = RattlerRule::once;
 };
 
 // M counts contact ends (each contact twice, once per particle), so that M / N is the mean number of
-// contacts per particle. Rattlers are the network's (fewer than d + 1 contacts, removed iteratively);
-// M4 and N4 are the contact ends and particles of the backbone left after their removal.
+// contacts per particle. Rattlers have fewer than d + 1 contacts, under the options' rule (counted
+// once, or removed iteratively); N4 counts the other particles, the backbone, and M4 their contact
+// ends that count under the rule (once: all of theirs; iterative: those with backbone particles).
 //   C^r = M / N, C = M4 / N, C* = M4 / N4,
 //   phi_r = (N - N4) / N (number fraction of rattlers),
 //   nu = packing fraction, nu_r = volume fraction of the rattlers, nu* = nu - nu_r.
@@ -33,7 +38,9 @@ struct CoordinationStatistics {
   double backbone_coordination;      // C*; NaN when N4 = 0
   double rattler_fraction;           // phi_r
   double packing_fraction, backbone_packing_fraction, rattler_packing_fraction;  // nu, nu*, nu_r
-  std::vector<int> backbone_contacts;  // per particle: contacts with backbone particles (0 for rattlers)
+  RattlerRule rattler_rule;
+  std::vector<std::uint8_t> rattler;   // per particle, under the rule
+  std::vector<int> backbone_contacts;  // per particle: its contact ends counted in M4 (0 for rattlers)
   // P(z) for z = 0, 1, ..., max z: over all particles with all contacts, and over backbone particles
   // with backbone contacts (NaN entries when N4 = 0).
   std::vector<double> contact_distribution, backbone_contact_distribution;

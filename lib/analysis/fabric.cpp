@@ -14,21 +14,27 @@ Fabric compute_fabric(const Packing& packing, const ContactNetwork& network, con
   if (d != 2 && d != 3) throw std::invalid_argument("fabric: dimension must be 2 or 3");
   if (network.coordination.size() != packing.size() || network.rattler.size() != packing.size())
     throw std::invalid_argument("fabric: the contact network must belong to the packing");
-  const auto counted = [&](std::size_t p) { return !(options.exclude_rattlers && network.rattler[p]); };
+  if (options.rattlers && options.rattlers->rattler.size() != packing.size())
+    throw std::invalid_argument("fabric: the rattlers must belong to the packing");
+  const auto counted = [&](std::size_t p) { return !options.rattlers || !options.rattlers->rattler[p]; };
+  const auto end_counts = [&](std::uint32_t p, std::uint32_t other) {
+    return !options.rattlers || options.rattlers->counts(p, other);
+  };
 
   Eigen::MatrixXd number_sum = Eigen::MatrixXd::Zero(d, d);  // sum_p sum_c n n^T
   Eigen::MatrixXd volume_sum = Eigen::MatrixXd::Zero(d, d);  // sum_p V_p sum_c n n^T
   double contact_ends = 0;                                   // sum_p C_p
   for (const Contact& c : network.contacts) {
-    if (c.i == c.j || !counted(c.i) || !counted(c.j)) continue;
+    const double end_i = end_counts(c.i, c.j), end_j = end_counts(c.j, c.i);
+    if (c.i == c.j || end_i + end_j == 0) continue;
     Eigen::VectorXd normal(d);
     for (int a = 0; a < d; ++a)
       normal[a] = minimum_image(packing.position(c.j)[a] - packing.position(c.i)[a], packing.box[a]);
     normal.normalize();
     const Eigen::MatrixXd dyad = normal * normal.transpose();
-    number_sum += 2 * dyad;
-    volume_sum += (ball_volume(d, packing.radii[c.i]) + ball_volume(d, packing.radii[c.j])) * dyad;
-    contact_ends += 2;
+    number_sum += (end_i + end_j) * dyad;
+    volume_sum += (end_i * ball_volume(d, packing.radii[c.i]) + end_j * ball_volume(d, packing.radii[c.j])) * dyad;
+    contact_ends += end_i + end_j;
   }
   double particles = 0, particle_volume = 0;
   for (std::size_t p = 0; p < packing.size(); ++p) {
@@ -49,6 +55,7 @@ Fabric compute_fabric(const Packing& packing, const ContactNetwork& network, con
   result.eigenvalues.assign(eigenvalues.data(), eigenvalues.data() + d);
   result.number_trace = number_tensor.trace();
   result.volume_trace = volume_tensor.trace();
+  result.contact_ends = contact_ends;
   result.mean_coordination = particles > 0 ? contact_ends / particles : nan;
   result.packing_fraction = particle_volume / packing.box_volume();
   result.size_factor = contact_ends > 0 ? result.volume_trace / (result.packing_fraction * result.mean_coordination) : nan;

@@ -9,8 +9,9 @@
 namespace hardpack {
 
 struct FabricOptions {
-  // Leave out the rattlers and their contacts: sums and averages run over the backbone only.
-  bool exclude_rattlers = false;
+  // Leave out the rattlers and the contact ends that do not count under their rule: sums and averages
+  // run over the other particles and their counted contacts. Null: every particle and contact counts.
+  const RattlerClassification* rattlers = nullptr;
 };
 
 // With n_c the unit normal of contact c (minimum image) and C_p the contacts of particle p:
@@ -27,6 +28,7 @@ struct Fabric {
   std::vector<double> eigenvalues;    // of F, ascending
   double number_trace;                // tr F = C
   double volume_trace;                // tr F_V
+  double contact_ends;                // sum_p C_p over the particles counted
   double mean_coordination;           // C over the particles counted
   double packing_fraction;            // nu of the particles counted
   double size_factor;                 // g = tr F_V / (nu C); NaN without contacts

@@ -11,7 +11,8 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
   const Packing& packing = input.packing;
   const ContactNetwork& network = input.network;
   const CoordinationStatistics s =
-      compute_coordination_statistics(packing, network, {.size_classes = input.options.size_classes});
+      compute_coordination_statistics(packing, network, {.size_classes = input.options.size_classes,
+                                                         .rattlers = input.options.rattlers});
   const long missing = static_cast<long>(network.isostatic_contacts) - static_cast<long>(network.backbone_contacts);
 
   std::vector<double> z(s.contact_distribution.size());
@@ -24,7 +25,8 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
       {"contact_tolerance", network.gap_tolerance},
       {"particles", s.particles},
       {"contacts", network.contacts.size()},
-      {"rattlers", network.rattlers},
+      {"rattler_rule", rattler_rule_name(s.rattler_rule)},
+      {"rattlers", s.particles - s.backbone_particles},
       {"contact_ends_M", s.contact_ends},
       {"backbone_contact_ends_M4", s.backbone_contact_ends},
       {"backbone_particles_N4", s.backbone_particles},
@@ -35,8 +37,10 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
       {"nu", s.packing_fraction},
       {"nu_star", s.backbone_packing_fraction},
       {"nu_r", s.rattler_packing_fraction},
+      // Isostaticity is a property of the mechanical backbone: always with rattlers removed iteratively.
       {"isostatic",
-       {{"backbone_particles", network.backbone_particles},
+       {{"rattler_rule", rattler_rule_name(RattlerRule::iterative)},
+        {"backbone_particles", network.backbone_particles},
         {"backbone_contacts", network.backbone_contacts},
         {"required", network.isostatic_contacts},
         {"missing", missing},
@@ -56,7 +60,7 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
   particles.add("radius", packing.radii);
   particles.add("contacts", as_doubles(network.coordination));
   particles.add("backbone_contacts", as_doubles(s.backbone_contacts));
-  particles.add("rattler", as_doubles(network.rattler));
+  particles.add("rattler", as_doubles(s.rattler));
   Table distribution("contact_distribution");
   distribution.add("z", z);
   distribution.add("P_all", s.contact_distribution);

@@ -13,13 +13,14 @@ namespace hardpack::cli {
 
 SectionReport analyze_fabric(const AnalysisInput& input) {
   const Packing& packing = input.packing;
-  // Rattlers carry no force: the tensors are those of the backbone's contacts.
-  const Fabric fabric = compute_fabric(packing, input.network, {.exclude_rattlers = true});
+  // Rattlers carry no force: the tensors are those of the contact ends counted in M4 (--rattlers).
+  const RattlerClassification rattlers = classify_rattlers(packing, input.network, input.options.rattlers);
+  const Fabric fabric = compute_fabric(packing, input.network, {.rattlers = &rattlers});
   const double nu = packing.packing_fraction();
-  const double c = 2.0 * input.network.backbone_contacts / packing.size();  // C = M4 / N
+  const double c = fabric.contact_ends / packing.size();  // C = M4 / N
   std::vector<double> backbone_radii;
   for (std::size_t p = 0; p < packing.size(); ++p)
-    if (!input.network.rattler[p]) backbone_radii.push_back(packing.radii[p]);
+    if (!rattlers.rattler[p]) backbone_radii.push_back(packing.radii[p]);
 
   SectionReport report;
   nlohmann::json& s = report.summary;
@@ -28,6 +29,7 @@ SectionReport analyze_fabric(const AnalysisInput& input) {
        {"number_fabric", fabric.number_tensor},
        {"number_fabric_eigenvalues", fabric.eigenvalues},
        {"trace_F", fabric.number_trace},
+       {"rattler_rule", rattler_rule_name(rattlers.rule)},
        {"nu", nu},
        {"C", c},
        {"trace_F_V_over_nu_C", fabric.volume_trace / (nu * c)}};

@@ -39,7 +39,13 @@ struct AnalyzeOptions {
   enum class TriclinicCorners { automatic, all, contacts };
   TriclinicCorners triclinic_corners = TriclinicCorners::automatic;
   double triclinic_tolerance = 0.01;  // radians
+  // Rattlers of the contacts and fabric sections (C, C*, phi_r, nu*, C(r), F): Göncü et al.'s single
+  // pass by default. The isostatic count and the other sections use the iterative backbone.
+  RattlerRule rattlers = RattlerRule::once;
 };
+
+// "once" or "iterative".
+const char* rattler_rule_name(RattlerRule rule);
 
 struct AnalysisInput {
   const AnalyzeOptions& options;

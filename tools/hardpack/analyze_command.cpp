@@ -118,6 +118,12 @@ AnalyzeOptions parse(const Arguments& args) {
       if (!(o.triclinic_tolerance >= 0 && o.triclinic_tolerance < 1))
         throw ValidationError("--triclinic-tolerance: must lie in [0, 1) radians");
     }
+    else if (a == "--rattlers") {
+      const std::string& rule = value("--rattlers");
+      if (rule == rattler_rule_name(RattlerRule::once)) o.rattlers = RattlerRule::once;
+      else if (rule == rattler_rule_name(RattlerRule::iterative)) o.rattlers = RattlerRule::iterative;
+      else throw ValidationError("--rattlers: must be once or iterative, got '" + rule + "'");
+    }
     else if (!a.empty() && a[0] == '-') throw ValidationError("unknown option " + a);
     else if (o.input_path.empty()) o.input_path = a;
     else throw ValidationError("unexpected argument " + a);
@@ -172,6 +178,8 @@ bool tessellation_needed(const AnalyzeOptions& options) {
 }
 
 }  // namespace
+
+const char* rattler_rule_name(RattlerRule rule) { return rule == RattlerRule::once ? "once" : "iterative"; }
 
 const VoronoiResult& tessellation(const AnalysisInput& input) {
   if (!input.voronoi) throw SectionSkipped(input.voronoi_failure);

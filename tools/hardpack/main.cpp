@@ -39,7 +39,7 @@ commands:
   analyze PACKING.json [-o ANALYSIS.json] [--csv DIR] [--plots DIR] [--only contacts,fabric,radial,order,voronoi,triclinic,eos,certify]
                        [--per-particle] [--gap-tolerance X] [--nearest K] [--degrees 4,6] [--size-classes K]
                        [--rdf-range X] [--rdf-bins B] [--k-gamma-minimum cell|sample|W] [--free-volume-directions M]
-                       [--free-volume-seed S] [--triclinic-corners all|contacts] [--triclinic-tolerance RAD] [--quiet]
+                       [--free-volume-seed S] [--triclinic-corners all|contacts] [--triclinic-tolerance RAD] [--rattlers once|iterative] [--quiet]
                        structure of a packing: contacts and rattlers, P(z), C(r), fabric, g(r) and Z(r), bond order
                        (contacts, k nearest, Voronoi), Voronoi cells (k-Gamma, orientational free volume), triclinic
                        cells, Song–Wang–Makse, the jamming certificate (N <= 1e4 unless asked for; above
