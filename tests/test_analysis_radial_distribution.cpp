@@ -5,14 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <vector>
 
-#include "analysis/pair_search.hpp"
 #include "analysis/radial_distribution.hpp"
 #include "core/geometry.hpp"
 #include "support/lattices.hpp"
+#include "support/packing_generation_example.hpp"
 
 using namespace hardpack;
 using testing::face_centred_cubic;
@@ -85,7 +83,7 @@ TEST_CASE("fcc: the first peak sits at the contact distance with Z(d) = 12") {
     const auto bin_of = [&](double r) { return static_cast<std::size_t>(r * scale / (rdf.edges[1] - rdf.edges[0])); };
     CHECK(rdf.coordination[bin_of(1.001)] == 18);  // just past the shells, clear of bin edges
     CHECK(rdf.coordination[bin_of(std::sqrt(1.5) + 0.001)] == 42);
-    // g_z is dZ/dx in units of d: the jump of 12 over one bin.
+    // dZ/dx in units of d: the jump of 12 over one bin.
     CHECK(rdf.coordination_density[peak] ==
           doctest::Approx(12 / ((rdf.edges[1] - rdf.edges[0]) / rdf.contact_distance)).epsilon(1e-12));
     // Z is 12 throughout (d, 1.3 d).
@@ -108,35 +106,20 @@ TEST_CASE("the power-law fit recovers exact synthetic data") {
 }
 
 TEST_CASE("a jammed packing made elsewhere: Z(r) rises from about 6 as (r - d)^(1/2)") {
-  const std::filesystem::path path = HARDPACK_SOURCE_DIR "/../shared/data/external/packing-generation-example/packing.xyzd";
-  if (!std::filesystem::exists(path)) {
-    MESSAGE("skipped: " << path << " is absent");
+  const auto example = testing::packing_generation_example();
+  if (!example) {
+    MESSAGE("skipped: the PackingGeneration example is absent");
     return;
   }
-  // x, y, z, d as little-endian doubles; a cube of 20.0823593086113 (packing.nfo). The stored
-  // diameters are the initial ones: the final one is the closest centre distance.
-  std::ifstream file(path, std::ios::binary);
-  std::vector<double> values(std::filesystem::file_size(path) / sizeof(double));
-  file.read(reinterpret_cast<char*>(values.data()), values.size() * sizeof(double));
-  Packing p;
-  p.dimension = 3;
-  p.box.assign(3, 20.0823593086113);
-  for (std::size_t i = 0; i < values.size() / 4; ++i) {
-    for (int a = 0; a < 3; ++a) p.positions.push_back(wrap_into_box(values[4 * i + a], p.box[a]));
-    p.radii.push_back(0.5);
-  }
-  double closest = p.box[0];
-  for_each_pair_within(p, 2.0, [&](std::uint32_t, std::uint32_t, const double* s) {
-    closest = std::min(closest, std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]));
-  });
-  for (double& r : p.radii) r = closest / 2;
+  const Packing& p = *example;
+  const double closest = 2 * p.radii[0];
   REQUIRE(p.packing_fraction() == doctest::Approx(1 - 0.353520964812133).epsilon(1e-3));
 
   RadialDistributionOptions options;
   options.range = 3 * closest;
   const RadialDistribution rdf = compute_radial_distribution(p, options);
   MESSAGE("Z_m " << rdf.fit.z_m << ", gamma " << rdf.fit.gamma << ", alpha " << rdf.fit.alpha << ", rms "
-                 << rdf.fit.rms_residual << ", Z_g " << rdf.z_g);
+                 << rdf.fit.rms_residual);
   // Donev, Torquato & Stillinger (2005): Z(x) - Z_m ~ (x - 1)^alpha with alpha near 1/2 and Z_m near
   // the isostatic 6 (slightly below it with rattlers counted).
   CHECK(rdf.fit.z_m > 5.5);

@@ -145,6 +145,14 @@ TEST_CASE("FCC: 12 contacts, isostatic count, fabric, Z(r), q6 and w6, Voronoi o
   // The next FCC shell is at sqrt(2) d: Z(r) = 12 on all of (d, 1.3 d].
   const json& radial = a["radial"];
   CHECK(radial["fit"]["Z_m"].get<double>() == doctest::Approx(12).epsilon(1e-9));
+  // Hanifpour et al. Eq. 7: g_z(0) counts the 12 contacts; Z_g = 12 at Delta = 0.
+  CHECK(radial["Z_g"].get<double>() == doctest::Approx(12).epsilon(1e-12));
+  CHECK(radial["Delta_g"].get<double>() < 1e-12);
+  CHECK(radial["g_z"]["R"].get<double>() == doctest::Approx(fcc.radii[0]).epsilon(1e-14));
+  CHECK(radial["g_z"]["Delta"].size() == radial["g_z"]["g_z"].size());
+  CHECK(radial["Z_g_isotropic"].get<double>() == doctest::Approx(2 * std::sqrt(3.0) * phi / (1 - phi)).epsilon(1e-12));
+  CHECK(radial["dZ_dr"].size() == radial["Z"].size());  // dZ/dr per bin, formerly called g_z
+  CHECK(a["contacts"]["rattler_rule"] == "once");
   CHECK(radial["fit"]["gamma"].get<double>() == doctest::Approx(0).scale(1).epsilon(1e-9));
 
   // The FCC Voronoi cell, a rhombic dodecahedron, has 12 equal faces: facet weights change nothing.
@@ -403,6 +411,22 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
   CHECK(x_sum == doctest::Approx(1).epsilon(1e-12));
 }
 
+TEST_CASE("a jammed monodisperse LS packing: Z_g within 15 % of Hanifpour et al.'s 1.1 * 2 sqrt(3) phi / (1 - phi)") {
+  const TemporaryDirectory dir("hardpack-analyze-test");
+  const fs::path scene = dir / "scene.json";
+  std::ofstream(scene) << R"({"dimension": 3, "particles": {"count": 500},
+    "protocol": {"type": "ls", "growth_rate": 0.01, "stop": {"reduced_pressure": 1e9}, "finish": "none"}, "seed": 4})";
+  const fs::path packing_path = dir / "packing.json";
+  const Outcome generated = run_cli(dir, {"generate", scene.string(), "-o", packing_path.string(), "--quiet"});
+  CAPTURE(generated.errors);
+  REQUIRE(generated.status == 0);
+  const json a = analyze(dir, packing_path, {"--only", "radial"});
+  const double phi = a["packing_fraction"], z_g = a["radial"]["Z_g"];
+  MESSAGE("phi " << phi << ": Z_g " << z_g << " at Delta " << a["radial"]["Delta_g"].get<double>());
+  CHECK(phi > 0.62);
+  CHECK(std::abs(z_g / (1.1 * 2 * std::sqrt(3.0) * phi / (1 - phi)) - 1) < 0.15);
+}
+
 TEST_CASE("--only runs the sections named; CSV tables and PNG plots are written") {
   const TemporaryDirectory dir("hardpack-analyze-test");
   const fs::path packing = write_packing(dir, "fcc.json", hardpack::testing::face_centred_cubic(3));
@@ -417,7 +441,7 @@ TEST_CASE("--only runs the sections named; CSV tables and PNG plots are written"
   const json all = analyze(dir, packing, {"--csv", (dir / "csv").string(), "--plots", (dir / "plots").string(), "--per-particle"});
   CHECK(all["voronoi"]["per_particle"]["faces"].size() == 108);
   CHECK(all["timings_seconds"].contains("tessellation"));  // once, for order, voronoi and triclinic
-  for (const char* table : {"contacts", "contact_distribution", "size_classes", "radial", "order", "voronoi",
+  for (const char* table : {"contacts", "contact_distribution", "size_classes", "radial", "modified_radial", "order", "voronoi",
                             "orientational_free_volume", "triclinic"}) {
     CAPTURE(table);
     const std::string text = read_text(dir / "csv" / (std::string(table) + ".csv"));
@@ -426,7 +450,7 @@ TEST_CASE("--only runs the sections named; CSV tables and PNG plots are written"
   const std::string per_particle = read_text(dir / "csv" / "voronoi.csv");
   CHECK(std::count(per_particle.begin(), per_particle.end(), '\n') == 108 + 1);
   CHECK(read_text(dir / "csv" / "triclinic.csv").starts_with("degrees_of_freedom,count,x,x_error,line_i_over_6\n"));
-  for (const char* plot : {"contacts_P_z", "radial_g", "radial_Z", "order_P_q6", "voronoi_local_phi",
+  for (const char* plot : {"contacts_P_z", "radial_g", "radial_Z", "radial_g_z", "order_P_q6", "voronoi_local_phi",
                            "voronoi_cell_volume", "voronoi_free_volume", "triclinic_x"}) {
     CAPTURE(plot);
     CHECK(read_text(dir / "plots" / (std::string(plot) + ".png")).substr(1, 3) == "PNG");

@@ -4,8 +4,8 @@
 usage: plot_analysis.py ANALYSIS.json|- OUTPUT_DIR
 
 Reads the JSON written by `hardpack analyze` (from stdin with "-") and writes, for the sections it
-holds: contacts_P_z.png, radial_g.png, radial_Z.png (with the power-law fit), order_P_q6.png (P(psi6)
-in 2D), voronoi_local_phi.png, voronoi_cell_volume.png (with the k-Gamma fit), voronoi_free_volume.png
+holds: contacts_P_z.png, radial_g.png, radial_Z.png (with the power-law fit), radial_g_z.png (g_z(Delta)
+and Z_g), order_P_q6.png (P(psi6) in 2D), voronoi_local_phi.png, voronoi_cell_volume.png (with the k-Gamma fit), voronoi_free_volume.png
 (P_>(omega^s), log scale) and triclinic_x.png (x_i against i with the line i/6).
 """
 import json
@@ -54,6 +54,18 @@ def plot_z(section, axes):
                   label=f"Z_m + γ(r/d−1)^α: Z_m={fit['Z_m']:.3f}, γ={fit['gamma']:.3f}, α={fit['alpha']:.3f}")
     axes.set_xlabel("r / d")
     axes.set_ylabel("Z(r)")
+    axes.legend(fontsize="small")
+
+
+def plot_g_z(section, axes):
+    g_z = section["g_z"]
+    axes.plot(values(g_z["Delta"]), values(g_z["g_z"]), "-", lw=1)
+    axes.axhline(section["Z_g"], color="grey", ls=":",
+                 label=f"Z_g = max g_z = {section['Z_g']:.3f} at Δ = {section['Delta_g']:.4f}")
+    if "Z_g_isotropic" in section:
+        axes.axhline(1.1 * section["Z_g_isotropic"], color="r", ls="--", label="1.1 · 2√3 φ/(1 − φ)")
+    axes.set_xlabel("Δ = (r − R)/2R")
+    axes.set_ylabel("g_z (Hanifpour et al. Eq. 7)")
     axes.legend(fontsize="small")
 
 
@@ -129,6 +141,7 @@ PLOTS = [
     ("contacts", None, "contacts_P_z.png", plot_contacts),
     ("radial", None, "radial_g.png", plot_g),
     ("radial", None, "radial_Z.png", plot_z),
+    ("radial", "g_z", "radial_g_z.png", plot_g_z),
     ("order", None, "order_P_q6.png", plot_order),
     ("voronoi", None, "voronoi_local_phi.png", plot_local_phi),
     ("voronoi", "cell_volume_histogram", "voronoi_cell_volume.png", plot_cell_volume),

@@ -125,7 +125,6 @@ RadialDistribution compute_radial_distribution(const Packing& packing, const Rad
     result.coordination_density.push_back(2.0 * result.counts[k] / (n * width / d));
   }
   result.edges.push_back(range);
-  result.z_g = *std::max_element(result.coordination_density.begin(), result.coordination_density.end());
 
   // Exact Z(x) at evenly spaced x in (1, fit_upper] from the sorted pair distances.
   std::sort(near_distances.begin(), near_distances.end());

@@ -1,7 +1,7 @@
 #pragma once
 // Pair statistics of periodic packings: the radial distribution function g(r), the cumulative
-// coordination Z(r), its power-law rise above contact and its derivative g_z. One compute(), plain
-// array results.
+// coordination Z(r), its power-law rise above contact and its derivative dZ/dr. One compute(), plain
+// array results. (Hanifpour et al.'s g_z and Z_g are analysis/modified_radial_distribution.hpp.)
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -41,8 +41,8 @@ PowerLawFit fit_coordination_power_law(std::span<const double> x, std::span<cons
 //   g(x): pairs per bin over the ideal-gas count, sum_{i<j} s_ij^dim * (ball volume of the shell) / V
 //         with s_ij = 1 (absolute) or sigma_ij (contact);
 //   Z(x): mean number of neighbours closer than x, 2 (pairs closer than x) / N;
-//   g_z(x) = dZ/dx: 2 (pairs in the bin) / (N * bin width in units of d), at bin centres, and
-//   Z_g = max g_z. g_z peaks at contact in a jammed packing, where Z jumps by the contact number.
+//   dZ/dx: 2 (pairs in the bin) / (N * bin width in units of d), at bin centres; it peaks at contact
+//   in a jammed packing, where Z jumps by the contact number (Hanifpour et al.'s Fig. 4).
 struct RadialDistribution {
   double contact_distance;              // d, in the chosen unit
   std::vector<double> edges;            // bins + 1 edges, in the chosen unit
@@ -50,8 +50,7 @@ struct RadialDistribution {
   std::vector<std::uint64_t> counts;    // pairs per bin
   std::vector<double> g;                // per bin
   std::vector<double> coordination;     // Z at edges[k + 1], per bin
-  std::vector<double> coordination_density;  // g_z, per bin
-  double z_g;
+  std::vector<double> coordination_density;  // dZ/dx, per bin
   PowerLawFit fit;  // NaN when fewer than three sample points lie in range
 };
 

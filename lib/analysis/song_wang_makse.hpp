@@ -12,4 +12,10 @@ inline double song_wang_makse_packing_fraction(double coordination) {
   return coordination / (coordination + 2 * std::sqrt(3.0));
 }
 
+// The same relation solved for Z: Z = 2 sqrt(3) phi / (1 - phi), which Hanifpour et al. (2015) fit to
+// their geometrical coordination, Z_g = alpha 2 sqrt(3) phi / (1 - phi) with alpha about 1.1.
+inline double song_wang_makse_coordination(double packing_fraction) {
+  return 2 * std::sqrt(3.0) * packing_fraction / (1 - packing_fraction);
+}
+
 }  // namespace hardpack

@@ -1,12 +1,15 @@
 // analyze, section "radial": g(r), the cumulative coordination Z(r) with its power-law fit
-// Z = Z_m + gamma (r/d - 1)^alpha on [d, 1.3 d], and g_z = dZ/d(r/d) with Z_g = max g_z. Distances
-// are in contact distances r / (r_i + r_j), which is r / d for monodisperse packings.
+// Z = Z_m + gamma (r/d - 1)^alpha on [d, 1.3 d] and its derivative dZ/dr, in contact distances
+// r / (r_i + r_j) (r / d for monodisperse packings); Hanifpour et al.'s modified radial distribution
+// g_z(Delta) and geometrical coordination Z_g = max g_z (their Eq. 7), in the mean diameter 2R.
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "analysis/modified_radial_distribution.hpp"
 #include "analysis/radial_distribution.hpp"
+#include "analysis/song_wang_makse.hpp"
 #include "analysis_report.hpp"
 
 namespace hardpack::cli {
@@ -36,8 +39,7 @@ SectionReport analyze_radial(const AnalysisInput& input) {
       {"g", rdf.g},
       {"Z_r", upper},
       {"Z", rdf.coordination},
-      {"g_z", rdf.coordination_density},
-      {"Z_g", rdf.z_g},
+      {"dZ_dr", rdf.coordination_density},
       {"fit",
        {{"form", "Z_m + gamma (r/d - 1)^alpha"},
         {"range", {1.0, std::min(options.fit_upper, limit)}},
@@ -53,8 +55,32 @@ SectionReport analyze_radial(const AnalysisInput& input) {
   table.add("pairs", as_doubles(rdf.counts));
   table.add("g", rdf.g);
   table.add("Z_at_upper", rdf.coordination);
-  table.add("g_z", rdf.coordination_density);
+  table.add("dZ_dr", rdf.coordination_density);
   report.tables = {std::move(table)};
+
+  // g_z up to Delta = 1 (the second fcc shell enters at 0.41), less where half the box is nearer.
+  double mean_radius = 0;
+  for (double r : packing.radii) mean_radius += r / packing.size();
+  const double delta_max = std::min(1.0, 0.5 * *std::min_element(packing.box.begin(), packing.box.end()) /
+                                             (2 * mean_radius) * (1 - 1e-12) - 1);
+  if (packing.dimension != 3) {
+    report.skipped.push_back("g_z: Hanifpour et al. Eq. 7 is for spheres (3D)");
+    return report;
+  }
+  if (!(delta_max > 0)) {
+    report.skipped.push_back("g_z: half the shortest box length is less than a mean diameter");
+    return report;
+  }
+  const ModifiedRadialDistribution mrdf = compute_modified_radial_distribution(packing, {.delta_max = delta_max});
+  const double phi = packing.packing_fraction();
+  report.summary["g_z"] = {{"R", mrdf.radius}, {"Delta", mrdf.delta}, {"g_z", mrdf.g_z}};
+  report.summary["Z_g"] = mrdf.z_g;
+  report.summary["Delta_g"] = mrdf.delta_g;
+  if (packing.dimension == 3) report.summary["Z_g_isotropic"] = song_wang_makse_coordination(phi);
+  Table modified("modified_radial");
+  modified.add("Delta", mrdf.delta);
+  modified.add("g_z", mrdf.g_z);
+  report.tables.push_back(std::move(modified));
   return report;
 }
 
