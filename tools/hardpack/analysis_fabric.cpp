@@ -1,7 +1,7 @@
-// analyze, section "fabric": the fabric tensors of the backbone's contacts and the trace relation
-// tr F_V = g_3 nu C of Göncü, Durán and Luding (2010, Eq. 7), with g_3 from the radii by its definition
-// (their Eq. 8) and by its moment approximation (their Eq. 9). tr F_V / (nu C) is reported beside them:
-// it is the measured g_3, so tr F_V = (tr F_V / (nu C)) nu C is an identity, not a check.
+// analyze, section "fabric": the fabric tensors of the contact ends counted under --rattlers, and the
+// trace relation tr F_V = g_3 nu C of Göncü, Durán and Luding (2010, Eq. 7), with g_3 from the radii by
+// its definition (their Eq. 8) and by its moment approximation (their Eq. 9). tr F_V / (nu C) is
+// reported beside them: it is the measured g_3, so tr F_V = (tr F_V / (nu C)) nu C is an identity.
 #include <cmath>
 #include <vector>
 

@@ -58,25 +58,24 @@ SectionReport analyze_radial(const AnalysisInput& input) {
   table.add("dZ_dr", rdf.coordination_density);
   report.tables = {std::move(table)};
 
+  if (packing.dimension != 3) {
+    report.skipped.push_back("g_z: Hanifpour et al. Eq. 7 is for spheres (3D)");
+    return report;
+  }
   // g_z up to Delta = 1 (the second fcc shell enters at 0.41), less where half the box is nearer.
   double mean_radius = 0;
   for (double r : packing.radii) mean_radius += r / packing.size();
   const double delta_max = std::min(1.0, 0.5 * *std::min_element(packing.box.begin(), packing.box.end()) /
                                              (2 * mean_radius) * (1 - 1e-12) - 1);
-  if (packing.dimension != 3) {
-    report.skipped.push_back("g_z: Hanifpour et al. Eq. 7 is for spheres (3D)");
-    return report;
-  }
   if (!(delta_max > 0)) {
     report.skipped.push_back("g_z: half the shortest box length is less than a mean diameter");
     return report;
   }
   const ModifiedRadialDistribution mrdf = compute_modified_radial_distribution(packing, {.delta_max = delta_max});
-  const double phi = packing.packing_fraction();
   report.summary["g_z"] = {{"R", mrdf.radius}, {"Delta", mrdf.delta}, {"g_z", mrdf.g_z}};
   report.summary["Z_g"] = mrdf.z_g;
   report.summary["Delta_g"] = mrdf.delta_g;
-  if (packing.dimension == 3) report.summary["Z_g_isotropic"] = song_wang_makse_coordination(phi);
+  report.summary["Z_g_isotropic"] = song_wang_makse_coordination(packing.packing_fraction());
   Table modified("modified_radial");
   modified.add("Delta", mrdf.delta);
   modified.add("g_z", mrdf.g_z);
