@@ -63,8 +63,9 @@ json analyze(const TemporaryDirectory& dir, const fs::path& packing, std::vector
 }
 
 // Independent contact network: all pairs through the nearest image, then rattlers (fewer than d + 1
-// contacts to the particles left) removed until none is left. Per particle, its backbone contacts.
-std::vector<int> brute_force_backbone_contacts(const Packing& packing, double tolerance) {
+// contacts) counted once (Göncü et al.: every contact of the others counts), or removed until none
+// is left (only contacts among the others count). Per particle, its counted contacts (0: rattler).
+std::vector<int> brute_force_backbone_contacts(const Packing& packing, double tolerance, bool iterative = true) {
   const std::size_t n = packing.size();
   std::vector<std::vector<std::size_t>> neighbours(n);
   for (std::size_t i = 0; i < n; ++i)
@@ -79,13 +80,15 @@ std::vector<int> brute_force_backbone_contacts(const Packing& packing, double to
     for (std::size_t j : neighbours[i]) c += present[j];
     return c;
   };
-  for (bool removed = true; removed;) {
+  for (bool removed = true; removed && iterative;) {
     removed = false;
     for (std::size_t i = 0; i < n; ++i)
       if (present[i] && count(i) < packing.dimension + 1) present[i] = false, removed = true;
   }
+  for (std::size_t i = 0; i < n && !iterative; ++i) present[i] = neighbours[i].size() >= packing.dimension + 1u;
   std::vector<int> contacts(n, 0);
-  for (std::size_t i = 0; i < n; ++i) contacts[i] = present[i] ? count(i) : 0;
+  for (std::size_t i = 0; i < n; ++i)
+    contacts[i] = present[i] ? (iterative ? count(i) : static_cast<int>(neighbours[i].size())) : 0;
   return contacts;
 }
 
@@ -109,8 +112,9 @@ TEST_CASE("FCC: 12 contacts, isostatic count, fabric, Z(r), q6 and w6, Voronoi o
   CHECK(contacts["nu_r"] == 0.0);
 
   const json& fabric = a["fabric"];
-  CHECK(fabric["g3_moments"] == 1.0);  // exactly, for monodisperse
-  CHECK(fabric["g3_measured"].get<double>() == doctest::Approx(1).epsilon(1e-12));
+  CHECK(fabric["g3_definition"] == 1.0);  // exactly, for monodisperse
+  CHECK(fabric["g3_moments"] == 1.0);
+  CHECK(fabric["trace_F_V_over_nu_C"].get<double>() == doctest::Approx(1).epsilon(1e-12));
   CHECK(fabric["trace_F"].get<double>() == doctest::Approx(12).epsilon(1e-12));
   for (int k = 0; k < 9; ++k)  // isotropic: F = (C / 3) I
     CHECK(fabric["number_fabric"][k].get<double>() == doctest::Approx(k % 4 == 0 ? 4.0 : 0.0).epsilon(1e-12));
@@ -120,6 +124,14 @@ TEST_CASE("FCC: 12 contacts, isostatic count, fabric, Z(r), q6 and w6, Voronoi o
   // The next FCC shell is at sqrt(2) d: Z(r) = 12 on all of (d, 1.3 d].
   const json& radial = a["radial"];
   CHECK(radial["fit"]["Z_m"].get<double>() == doctest::Approx(12).epsilon(1e-9));
+  // Hanifpour et al. Eq. 7: g_z(0) counts the 12 contacts; Z_g = 12 at Delta = 0.
+  CHECK(radial["Z_g"].get<double>() == doctest::Approx(12).epsilon(1e-12));
+  CHECK(radial["Delta_g"].get<double>() < 1e-12);
+  CHECK(radial["g_z"]["R"].get<double>() == doctest::Approx(fcc.radii[0]).epsilon(1e-14));
+  CHECK(radial["g_z"]["Delta"].size() == radial["g_z"]["g_z"].size());
+  CHECK(radial["Z_g_isotropic"].get<double>() == doctest::Approx(2 * std::sqrt(3.0) * phi / (1 - phi)).epsilon(1e-12));
+  CHECK(radial["dZ_dr"].size() == radial["Z"].size());  // dZ/dr per bin, formerly called g_z
+  CHECK(a["contacts"]["rattler_rule"] == "once");
   CHECK(radial["fit"]["gamma"].get<double>() == doctest::Approx(0).scale(1).epsilon(1e-9));
 
   // The FCC Voronoi cell, a rhombic dodecahedron, has 12 equal faces: facet weights change nothing.
@@ -263,7 +275,7 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
   CAPTURE(generated.errors);
   REQUIRE(generated.status == 0);
   const Packing packing = hardpack::load_packing(packing_path.string());
-  const json a = analyze(dir, packing_path, {"--per-particle"});
+  const json a = analyze(dir, packing_path, {"--per-particle", "--rattlers", "iterative"});
   const double tolerance = a["tolerances"]["contact_gap"];
   CHECK(a["tolerances"]["contact_gap_source"] == "packing file (metrics.contact_tolerance)");
 
@@ -276,6 +288,7 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
     weighted_ends += hardpack::ball_volume(3, packing.radii[p]) * backbone[p];
   }
   const json& contacts = a["contacts"];
+  CHECK(contacts["rattler_rule"] == "iterative");
   CHECK(contacts["C"].get<double>() == doctest::Approx(ends / n).epsilon(1e-14));
   CHECK(contacts["C_star"].get<double>() == doctest::Approx(ends / backbone_particles).epsilon(1e-14));
   CHECK(contacts["rattler_fraction"].get<double>() == doctest::Approx(1 - backbone_particles / n).epsilon(1e-14));
@@ -286,17 +299,65 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
   for (std::size_t k = 0; k < 2; ++k) class_sum += classes["count"][k].get<double>() * classes["C"][k].get<double>() / n;
   CHECK(class_sum == doctest::Approx(ends / n).epsilon(1e-14));
   CHECK(classes["C"][1].get<double>() > classes["C"][0].get<double>());  // large spheres touch more
+  // Göncü et al. Eqs. 5-6: c_s(C) = a_2 C / (1 - C_2 + C_2 r^_2), C(r) = 4 pi c_s / Omega(r); per class
+  // (one radius each) the measured compacity C(r) Omega(r) / (4 pi).
+  {
+    const double a2 = (1 - std::sqrt(3.0) / 2) / 2, b2 = std::sqrt(3.0) / (24 * a2), c2 = b2 * (b2 - 5.0 / 6);
+    const double mean = 1.2, r2 = 0.5 * (1 + 1.4 * 1.4) / (mean * mean);
+    const double c_s = a2 * (ends / n) / (1 - c2 + c2 * r2);
+    CHECK(contacts["compacity"]["c_s_C"].get<double>() == doctest::Approx(c_s).epsilon(1e-12));
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double x = (k == 0 ? 1.0 : 1.4) / mean;
+      const double omega = 2 * std::numbers::pi * (1 - std::cos(std::asin(1 / (x + 1))));
+      CHECK(classes["r_over_mean_r"][k].get<double>() == doctest::Approx(x).epsilon(1e-12));
+      CHECK(classes["C_predicted"][k].get<double>() == doctest::Approx(4 * std::numbers::pi * c_s / omega).epsilon(1e-12));
+      CHECK(classes["compacity"][k].get<double>() ==
+            doctest::Approx(classes["C"][k].get<double>() * omega / (4 * std::numbers::pi)).epsilon(1e-12));
+    }
+  }
 
-  // tr F_V = (1/V) sum_p V_p z_p over the backbone, = g3 nu C with g3 as measured.
+  // tr F_V = (1/V) sum_p V_p z_p over the backbone; trace_F_V_over_nu_C is tr F_V / (nu C).
   const json& fabric = a["fabric"];
   const double trace = weighted_ends / packing.box_volume();
   CHECK(fabric["trace_F_V"].get<double>() == doctest::Approx(trace).epsilon(1e-12));
-  CHECK(fabric["g3_measured"].get<double>() * packing.packing_fraction() * (ends / n) == doctest::Approx(trace).epsilon(1e-12));
-  // g3 from the size moments A_k = <a^k> / <a>^k of the two species (radii a and 1.4 a, half each):
-  // g3 = (A3 + 2 A4 + A5) / (A3 (A2 + 3)).
-  const auto moment = [](int k) { return 0.5 * (1 + std::pow(1.4, k)) / std::pow(0.5 * (1 + 1.4), k); };
-  const double g3 = (moment(3) + 2 * moment(4) + moment(5)) / (moment(3) * (moment(2) + 3));
-  CHECK(fabric["g3_moments"].get<double>() == doctest::Approx(g3).epsilon(1e-12));
+  CHECK(fabric["trace_F_V_over_nu_C"].get<double>() * packing.packing_fraction() * (ends / n) == doctest::Approx(trace).epsilon(1e-12));
+  // Göncü et al. Eq. 8 for two species (radii a and 1.4 a, half each), x = r/<r>, sin alpha = 1/(x + 1):
+  // g3 = <x^3/Omega> / (<x^3> <1/Omega>); Eq. 9 in the moments A_k = <x^k>.
+  const auto solid_angle = [](double x) { return 2 * std::numbers::pi * (1 - std::cos(std::asin(1 / (x + 1)))); };
+  const double small = 1 / 1.2, large = 1.4 / 1.2;
+  const double g3 = 0.5 * (std::pow(small, 3) / solid_angle(small) + std::pow(large, 3) / solid_angle(large)) /
+                    (0.5 * (std::pow(small, 3) + std::pow(large, 3)) * 0.5 * (1 / solid_angle(small) + 1 / solid_angle(large)));
+  CHECK(fabric["g3_definition"].get<double>() == doctest::Approx(g3).epsilon(1e-12));
+  const double a2 = (1 - std::sqrt(3.0) / 2) / 2, b2 = std::sqrt(3.0) / (24 * a2), c2 = b2 * (b2 - 5.0 / 6);
+  const auto moment = [&](int k) { return 0.5 * (std::pow(small, k) + std::pow(large, k)); };
+  const double g3_moments = (1 - b2 + c2 + (b2 - 2 * c2) * moment(4) / moment(3) + c2 * moment(5) / moment(3)) /
+                            (1 + c2 * (moment(2) - 1));
+  CHECK(fabric["g3_moments"].get<double>() == doctest::Approx(g3_moments).epsilon(1e-12));
+  CHECK(fabric["g3_definition_nu_C"].get<double>() == doctest::Approx(g3 * packing.packing_fraction() * ends / n).epsilon(1e-12));
+
+  // Rattlers counted once (the default): C, C*, phi_r, nu* and tr F_V against the brute-force count.
+  {
+    const json once = analyze(dir, packing_path, {"--only", "contacts,fabric"});
+    const std::vector<int> counted = brute_force_backbone_contacts(packing, tolerance, false);
+    double once_ends = 0, once_particles = 0, once_volume = 0, once_weighted = 0;
+    for (std::size_t p = 0; p < packing.size(); ++p) {
+      const double volume = hardpack::ball_volume(3, packing.radii[p]);
+      once_ends += counted[p];
+      once_particles += counted[p] > 0;
+      once_volume += counted[p] > 0 ? volume : 0;
+      once_weighted += volume * counted[p];
+    }
+    CHECK(once["contacts"]["rattler_rule"] == "once");
+    CHECK(once["contacts"]["C"].get<double>() == doctest::Approx(once_ends / n).epsilon(1e-14));
+    CHECK(once["contacts"]["C_star"].get<double>() == doctest::Approx(once_ends / once_particles).epsilon(1e-14));
+    CHECK(once["contacts"]["rattler_fraction"].get<double>() == doctest::Approx(1 - once_particles / n).epsilon(1e-14));
+    CHECK(once["contacts"]["nu_star"].get<double>() == doctest::Approx(once_volume / packing.box_volume()).epsilon(1e-12));
+    CHECK(once["fabric"]["C"].get<double>() == doctest::Approx(once_ends / n).epsilon(1e-14));
+    CHECK(once["fabric"]["trace_F_V"].get<double>() == doctest::Approx(once_weighted / packing.box_volume()).epsilon(1e-12));
+    // A particle held only through rattlers is one more rattler when they are removed iteratively.
+    CHECK(once_particles >= backbone_particles);
+    CHECK(once["contacts"]["isostatic"] == contacts["isostatic"]);  // always the iterative backbone
+  }
 
   // Unequal radii: W_min is the sample's smallest cell; k from the moments of the cell volumes.
   const json& k_gamma = a["voronoi"]["k_gamma_fit"];
@@ -329,6 +390,22 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
   CHECK(x_sum == doctest::Approx(1).epsilon(1e-12));
 }
 
+TEST_CASE("a jammed monodisperse LS packing: Z_g within 15 % of Hanifpour et al.'s 1.1 * 2 sqrt(3) phi / (1 - phi)") {
+  const TemporaryDirectory dir("hardpack-analyze-test");
+  const fs::path scene = dir / "scene.json";
+  std::ofstream(scene) << R"({"dimension": 3, "particles": {"count": 500},
+    "protocol": {"type": "ls", "growth_rate": 0.01, "stop": {"reduced_pressure": 1e9}, "finish": "none"}, "seed": 4})";
+  const fs::path packing_path = dir / "packing.json";
+  const hardpack::testing::CliOutcome generated = run_cli(dir, {"generate", scene.string(), "-o", packing_path.string(), "--quiet"});
+  CAPTURE(generated.errors);
+  REQUIRE(generated.status == 0);
+  const json a = analyze(dir, packing_path, {"--only", "radial"});
+  const double phi = a["packing_fraction"], z_g = a["radial"]["Z_g"];
+  MESSAGE("phi " << phi << ": Z_g " << z_g << " at Delta " << a["radial"]["Delta_g"].get<double>());
+  CHECK(phi > 0.62);
+  CHECK(std::abs(z_g / (1.1 * 2 * std::sqrt(3.0) * phi / (1 - phi)) - 1) < 0.15);
+}
+
 TEST_CASE("--only runs the sections named; CSV tables and PNG plots are written") {
   const TemporaryDirectory dir("hardpack-analyze-test");
   const fs::path packing = write_packing(dir, "fcc.json", hardpack::testing::face_centred_cubic(3));
@@ -343,7 +420,7 @@ TEST_CASE("--only runs the sections named; CSV tables and PNG plots are written"
   const json all = analyze(dir, packing, {"--csv", (dir / "csv").string(), "--plots", (dir / "plots").string(), "--per-particle"});
   CHECK(all["voronoi"]["per_particle"]["faces"].size() == 108);
   CHECK(all["timings_seconds"].contains("tessellation"));  // once, for order, voronoi and triclinic
-  for (const char* table : {"contacts", "contact_distribution", "size_classes", "radial", "order", "voronoi",
+  for (const char* table : {"contacts", "contact_distribution", "size_classes", "radial", "modified_radial", "order", "voronoi",
                             "orientational_free_volume", "triclinic"}) {
     CAPTURE(table);
     const std::string text = read_text(dir / "csv" / (std::string(table) + ".csv"));
@@ -352,7 +429,7 @@ TEST_CASE("--only runs the sections named; CSV tables and PNG plots are written"
   const std::string per_particle = read_text(dir / "csv" / "voronoi.csv");
   CHECK(std::count(per_particle.begin(), per_particle.end(), '\n') == 108 + 1);
   CHECK(read_text(dir / "csv" / "triclinic.csv").starts_with("degrees_of_freedom,count,x,x_error,line_i_over_6\n"));
-  for (const char* plot : {"contacts_P_z", "radial_g", "radial_Z", "order_P_q6", "voronoi_local_phi",
+  for (const char* plot : {"contacts_P_z", "radial_g", "radial_Z", "radial_g_z", "order_P_q6", "voronoi_local_phi",
                            "voronoi_cell_volume", "voronoi_free_volume", "triclinic_x"}) {
     CAPTURE(plot);
     CHECK(read_text(dir / "plots" / (std::string(plot) + ".png")).substr(1, 3) == "PNG");
@@ -393,7 +470,7 @@ TEST_CASE("bad input: exit 2 naming the problem; overlaps and small N warn and s
   CHECK(unknown.errors.find("voronio") != std::string::npos);
   for (const std::vector<std::string>& option : std::vector<std::vector<std::string>>{
            {"--triclinic-corners", "some"}, {"--triclinic-tolerance", "-0.1"}, {"--k-gamma-minimum", "least"},
-           {"--free-volume-directions", "0"}}) {
+           {"--free-volume-directions", "0"}, {"--rattlers", "some"}}) {
     const hardpack::testing::CliOutcome rejected = run_cli(dir, {"analyze", cases[0].path, option[0], option[1]});
     CHECK(rejected.status == 2);
     CHECK(rejected.errors.find(option[0]) != std::string::npos);

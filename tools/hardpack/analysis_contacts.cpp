@@ -1,4 +1,5 @@
-// analyze, section "contacts": contact network, rattlers, coordination, P(z), isostaticity and C(r).
+// analyze, section "contacts": contact network, rattlers, coordination, P(z), isostaticity, C(r), and
+// (3D) the compacity c_s and the C(r) it predicts (Göncü, Durán and Luding 2010, Eqs. 5-6).
 #include <numeric>
 
 #include "analysis/coordination_statistics.hpp"
@@ -10,7 +11,8 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
   const Packing& packing = input.packing;
   const ContactNetwork& network = input.network;
   const CoordinationStatistics s =
-      compute_coordination_statistics(packing, network, {.size_classes = input.options.size_classes});
+      compute_coordination_statistics(packing, network, {.size_classes = input.options.size_classes,
+                                                         .rattlers = input.options.rattlers});
   const long missing = static_cast<long>(network.isostatic_contacts) - static_cast<long>(network.backbone_contacts);
 
   std::vector<double> z(s.contact_distribution.size());
@@ -23,7 +25,8 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
       {"contact_tolerance", network.gap_tolerance},
       {"particles", s.particles},
       {"contacts", network.contacts.size()},
-      {"rattlers", network.rattlers},
+      {"rattler_rule", rattler_rule_name(s.rattler_rule)},
+      {"rattlers", s.particles - s.backbone_particles},
       {"contact_ends_M", s.contact_ends},
       {"backbone_contact_ends_M4", s.backbone_contact_ends},
       {"backbone_particles_N4", s.backbone_particles},
@@ -34,8 +37,10 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
       {"nu", s.packing_fraction},
       {"nu_star", s.backbone_packing_fraction},
       {"nu_r", s.rattler_packing_fraction},
+      // Isostaticity is a property of the mechanical backbone: always with rattlers removed iteratively.
       {"isostatic",
-       {{"backbone_particles", network.backbone_particles},
+       {{"rattler_rule", rattler_rule_name(RattlerRule::iterative)},
+        {"backbone_particles", network.backbone_particles},
         {"backbone_contacts", network.backbone_contacts},
         {"required", network.isostatic_contacts},
         {"missing", missing},
@@ -55,7 +60,7 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
   particles.add("radius", packing.radii);
   particles.add("contacts", as_doubles(network.coordination));
   particles.add("backbone_contacts", as_doubles(s.backbone_contacts));
-  particles.add("rattler", as_doubles(network.rattler));
+  particles.add("rattler", as_doubles(s.rattler));
   Table distribution("contact_distribution");
   distribution.add("z", z);
   distribution.add("P_all", s.contact_distribution);
@@ -67,6 +72,20 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
   classes.add("C", s.class_coordination);
   classes.add("C_star", s.class_backbone_coordination);
   classes.add("rattler_fraction", s.class_rattler_fraction);
+  if (packing.dimension == 3) {  // Göncü et al. Eqs. 5-6
+    report.summary["compacity"] = {{"c_s_C", s.compacity}, {"c_s_C_star", s.backbone_compacity}};
+    nlohmann::json& by_class = report.summary["size_classes"];
+    by_class["r_over_mean_r"] = s.class_mean_relative_radius;
+    by_class["C_predicted"] = s.class_predicted_coordination;
+    by_class["C_star_predicted"] = s.class_predicted_backbone_coordination;
+    by_class["compacity"] = s.class_compacity;
+    by_class["compacity_star"] = s.class_backbone_compacity;
+    classes.add("r_over_mean_r", s.class_mean_relative_radius);
+    classes.add("C_predicted", s.class_predicted_coordination);
+    classes.add("C_star_predicted", s.class_predicted_backbone_coordination);
+    classes.add("compacity", s.class_compacity);
+    classes.add("compacity_star", s.class_backbone_compacity);
+  }
   report.tables = {std::move(particles), std::move(distribution), std::move(classes)};
   return report;
 }

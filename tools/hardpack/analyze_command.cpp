@@ -136,6 +136,12 @@ AnalyzeOptions parse(const Arguments& args) {
   line.option({.name = "--triclinic-tolerance", .value = "RAD", .help = "triclinic: angle tolerance, radians",
                .default_shown = shown(o.triclinic_tolerance),
                .set = [&](const std::string& v) { o.triclinic_tolerance = number_value(v, {0, 1, false, true}); }});
+  const Choices<RattlerRule> rattler_rules = {{rattler_rule_name(RattlerRule::once), RattlerRule::once},
+                                              {rattler_rule_name(RattlerRule::iterative), RattlerRule::iterative}};
+  line.option({.name = "--rattlers", .value = choice_placeholder(choice_names(rattler_rules)),
+               .help = "contacts, fabric: rattlers counted once (fewer than d + 1 contacts, Goncu et al.) or removed iteratively",
+               .default_shown = rattler_rule_name(o.rattlers),
+               .set = [&](const std::string& v) { o.rattlers = choice_value(v, rattler_rules); }});
   line.option({.name = "--quiet", .alias = "-q", .help = "no warnings or summary on stderr", .set = set_to(o.quiet, true)});
   line.parse(args);
   // An option of a section that --only leaves out would be silently ignored.
@@ -191,6 +197,8 @@ bool tessellation_needed(const AnalyzeOptions& options) {
 }
 
 }  // namespace
+
+const char* rattler_rule_name(RattlerRule rule) { return rule == RattlerRule::once ? "once" : "iterative"; }
 
 const VoronoiResult& tessellation(const AnalysisInput& input) {
   if (!input.voronoi) throw SectionSkipped(input.voronoi_failure);
