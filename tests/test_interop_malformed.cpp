@@ -3,6 +3,7 @@
 // command exits with status 2.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstdlib>
@@ -11,10 +12,14 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include <sys/wait.h>
 
+#include "interop/contact_forces.hpp"
 #include "interop/format_dispatch.hpp"
+#include "interop/text_lines.hpp"
 #include "scene/scene.hpp"
 #include "support/temporary_directory.hpp"
 
@@ -180,4 +185,160 @@ TEST_CASE("hardpack convert: overlaps and particles outside the box are reported
   CHECK(read_text(errors).find("unknown format 'lammps-dumpp'") != std::string::npos);
   CHECK(convert(dir / "missing.xyz", "") == 1);
   CHECK(read_text(errors).find("missing.xyz: cannot open") != std::string::npos);
+}
+
+TEST_CASE("written precision: the half-unit of the last digit, and whether a double's 17 digits were kept") {
+  const auto six = hardpack::written_precision("8.15443");  // LIGGGHTS's %g
+  CHECK(six.half_unit == doctest::Approx(5e-6).epsilon(1e-12));
+  CHECK_FALSE(six.full_precision);
+  const auto lammps = hardpack::written_precision("8.1544312300000001e-03");  // LAMMPS's %-1.16e of 0.00815443123
+  CHECK(lammps.half_unit == doctest::Approx(5e-20).epsilon(1e-12));
+  CHECK(lammps.full_precision);
+  CHECK(hardpack::written_precision("1.0000000000000000e+01").full_precision);  // trailing zeros are not digits lost
+  CHECK(hardpack::written_precision("-0.5").full_precision);                    // exactly a double
+  CHECK(hardpack::written_precision("0").full_precision);
+  CHECK(hardpack::written_precision("10").half_unit == doctest::Approx(5e-5).epsilon(1e-12));  // %g of 10.00004
+  CHECK(hardpack::written_precision("0").half_unit == 0);
+  CHECK_FALSE(hardpack::written_precision("0.1").full_precision);  // the double 0.1 is 0.10000000000000001
+  CHECK(hardpack::written_precision("0.10000000000000001").full_precision);
+}
+
+TEST_CASE("--box restores LAMMPS box bounds written at low precision, and must agree with them to the written digits") {
+  const TemporaryDirectory dir("hardpack-interop-box-precision");
+  const std::string atoms = "ITEM: ATOMS id x y z radius\n1 1 1 1 0.5\n2 5 5 5 0.5\n";
+  auto dump = [&](const std::string& name, const std::string& hi) {
+    const fs::path path = dir / name;
+    write_text(path, "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 " + hi + "\n0 " + hi + "\n0 " + hi +
+                         "\n" + atoms);
+    return path;
+  };
+  const fs::path liggghts = dump("liggghts.dump", "8.15443");  // 8.15443123 at 6 significant digits
+  const auto as_written = hardpack::import_packing(liggghts.string(), PackingFormat::lammps_dump, {});
+  CHECK(as_written.packing.box == std::vector<double>{8.15443, 8.15443, 8.15443});
+  REQUIRE(as_written.warnings.size() == 1);
+  CAPTURE(as_written.warnings[0]);
+  CHECK(as_written.warnings[0].find("x '0 8.15443', y '0 8.15443', z '0 8.15443'") != std::string::npos);
+  CHECK(as_written.warnings[0].find("pass the exact lengths with --box") != std::string::npos);
+
+  hardpack::ReadOptions exact;
+  exact.box = {8.15443123, 8.15443123, 8.15443123};
+  const auto restored = hardpack::import_packing(liggghts.string(), PackingFormat::lammps_dump, exact);
+  CHECK(restored.packing.box == exact.box);
+  CHECK(restored.warnings.empty());
+
+  hardpack::ReadOptions wrong = exact;
+  wrong.box[1] = 8.15444;  // 1e-5 away: outside the +-5e-6 of the written "8.15443"
+  std::string message = import_error(liggghts, wrong);
+  CAPTURE(message);
+  CHECK(message.find(liggghts.string() + ":7: --box length 8.1544399999999992 along y disagrees with the file's bounds '0 8.15443'") == 0);
+  wrong.box = {8.15443123, 8.15443123};
+  CHECK(import_error(liggghts, wrong).find("--box gives 2 lengths for a 3D packing") != std::string::npos);
+
+  // Bounds at full precision (hardpack's %.17g, LAMMPS's %.16e): no warning.
+  for (const std::string& hi : {std::string("8.1544312300000001"), std::string("8.1544312300000001e+00")}) {
+    const auto full = hardpack::import_packing(dump("full.dump", hi).string(), PackingFormat::lammps_dump, {});
+    CHECK(full.warnings.empty());
+    CHECK(full.packing.box[0] == 8.15443123);
+  }
+
+  // A data file's bounds are checked the same way.
+  const fs::path data = dir / "rounded.data";
+  write_text(data, "title\n\n2 atoms\n1 atom types\n0 8.15443 xlo xhi\n0 8.15443 ylo yhi\n0 8.15443 zlo zhi\n\nAtoms\n\n"
+                   "1 1 1 1 1 1 1\n2 1 1 1 5 5 5\n");
+  CHECK(hardpack::import_packing(data.string(), PackingFormat::lammps_data, {}).warnings.size() == 1);
+  CHECK(hardpack::import_packing(data.string(), PackingFormat::lammps_data, exact).packing.box == exact.box);
+}
+
+TEST_CASE("hardpack convert: an option that does not apply to the input or output format is an error, exit 2") {
+  const TemporaryDirectory dir("hardpack-interop-options");
+  const fs::path json = dir / "packing.json", dump = dir / "packing.dump", xyz = dir / "packing.xyz", forces = dir / "forces.dump";
+  const fs::path errors = dir / "stderr.txt";
+  write_text(dump, dump_header + "ITEM: ATOMS id x y z radius\n1 1 1 1 0.5\n2 3 3 3 0.5\n");
+  write_text(forces, "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ENTRIES\n0\nITEM: BOX BOUNDS pp pp pp\n0 4\n0 4\n0 4\n"
+                     "ITEM: ENTRIES c_1[1] c_1[2] c_2[1] c_2[2] c_2[3]\n");
+  auto convert = [&](const fs::path& input, const fs::path& output, const std::string& extra) {
+    const std::string command = "'" HARDPACK_CLI "' convert '" + input.string() + "' '" + output.string() + "' " + extra +
+                                " 2> '" + errors.string() + "'";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  REQUIRE(convert(dump, json, "") == 0);
+  REQUIRE(convert(dump, xyz, "") == 0);
+  const fs::path out_json = dir / "out.json", out_data = dir / "out.data";
+  struct Refused {
+    fs::path input, output;
+    std::string options, message;
+  };
+  const std::vector<Refused> refused = {
+      {json, out_data, "--wrap", "--wrap: does not apply to json input"},
+      {json, out_data, "--box 4,4,4", "--box: does not apply to json input"},
+      {xyz, out_json, "--box 4,4,4", "--box: does not apply to extxyz input"},
+      {dump, out_json, "--xyzd-diameters stored", "--xyzd-diameters: does not apply to lammps-dump input"},
+      {dump, out_json, "--density 2500", "--density: does not apply to json output"},
+      {xyz, out_json, "--contact-forces '" + forces.string() + "'", "--contact-forces: does not apply to extxyz input"},
+      {dump, out_data, "--contact-forces '" + forces.string() + "'", "--contact-forces: does not apply to lammps-data output"},
+  };
+  for (const Refused& r : refused) {
+    CAPTURE(r.options);
+    CHECK(convert(r.input, r.output, r.options) == 2);
+    const std::string message = read_text(errors);
+    CAPTURE(message);
+    CHECK(message.find(r.message) != std::string::npos);
+    CHECK_FALSE(fs::exists(r.output));
+  }
+  // The same options where they apply.
+  CHECK(convert(dump, out_data, "--density 2500 --wrap --box 4,4,4") == 0);
+  CHECK(convert(dump, out_json, "--contact-forces '" + forces.string() + "'") == 0);
+}
+
+TEST_CASE("contact forces: a dump local file's entries, checked against the packing") {
+  const TemporaryDirectory dir("hardpack-interop-forces");
+  const fs::path packing_path = dir / "packing.dump", forces = dir / "forces.dump";
+  write_text(packing_path, "ITEM: TIMESTEP\n7\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS pp pp pp\n0 4\n0 4\n0 4\n"
+                           "ITEM: ATOMS id x y z radius\n30 1 1 1 0.5\n10 1.9 1 1 0.5\n20 3.9 1 1 0.5\n");
+  const auto packing = hardpack::import_packing(packing_path.string(), PackingFormat::lammps_dump, {});
+  auto entries = [&](std::uint64_t timestep, const std::string& header, const std::string& rows) {
+    const auto count = std::count(rows.begin(), rows.end(), '\n');
+    write_text(forces, "ITEM: TIMESTEP\n" + std::to_string(timestep) + "\nITEM: NUMBER OF ENTRIES\n" + std::to_string(count) +
+                           "\nITEM: BOX BOUNDS pp pp pp\n0 4\n0 4\n0 4\nITEM: ENTRIES " + header + "\n" + rows);
+  };
+  auto error = [&]() -> std::string {
+    try {
+      hardpack::read_contact_forces(forces.string(), packing, packing_path.string());
+    } catch (const hardpack::ValidationError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  const std::string liggghts = "c[1] c[2] c[3] c[4] c[5] c[6]";  // id1 id2 periodic fx fy fz
+
+  // IDs 10, 20, 30 are particles 0, 1, 2 (the packing is ordered by ID). The periodic pair 20-30 is
+  // listed from both sides (newton off); the 10-20 neighbour entry has no force.
+  entries(7, liggghts, "30 10 0 3 4 12\n20 30 1 -1 0 0\n30 20 1 1 0 0\n10 20 0 0 0 0\n");
+  const auto read = hardpack::read_contact_forces(forces.string(), packing, packing_path.string());
+  REQUIRE(read.contacts.size() == 2);
+  CHECK((read.contacts[0].i == 0 && read.contacts[0].j == 2 && read.contacts[0].magnitude == 13));
+  CHECK((read.contacts[1].i == 1 && read.contacts[1].j == 2 && read.contacts[1].magnitude == 1));
+  CHECK(read.duplicates == 1);
+  CHECK(read.timestep == 7);
+  CHECK(hardpack::contact_forces_json(read.contacts).dump() == "[[0,2,13.0],[1,2,1.0]]");
+
+  const std::vector<std::tuple<std::uint64_t, std::string, std::string, std::string>> bad = {
+      {8, liggghts, "30 10 0 3 4 12\n", ": the forces are of timestep 8, the packing " + packing_path.string() + " of timestep 7"},
+      {7, liggghts, "30 11 0 3 4 12\n", ":10: atom ID 11 is not a particle of the packing"},
+      {7, liggghts, "30 30 1 3 4 12\n", ":10: atom ID 30 is in contact with its own periodic image"},
+      {7, liggghts, "30 10 1 3 4 12\n10 30 1 3 4 11\n", ":11: the pair of atom IDs 10 and 30 is listed again (line 10) with another force"},
+      {7, "c[1] c[2] c[3] c[4]", "30 10 3 4\n", ":9: expected at least 5 columns"},
+      {7, liggghts, "30 10.5 0 3 4 12\n", ":10: expected an atom ID in column 2, got '10.5'"},
+      {7, liggghts, "30 10 0 3 4\n", ":10: expected 6 columns as ITEM: ENTRIES names, got 5"},
+  };
+  for (const auto& [timestep, header, rows, expected] : bad) {
+    entries(timestep, header, rows);
+    const std::string message = error();
+    CAPTURE(message);
+    CHECK(message.find(forces.string() + expected) == 0);
+  }
+  // The per-atom dump in place of the local one.
+  fs::copy_file(packing_path, forces, fs::copy_options::overwrite_existing);
+  CHECK(error().find(":3: expected a dump local file") != std::string::npos);
 }

@@ -167,3 +167,43 @@ TEST_CASE("hardpack convert: JSON -> LAMMPS data -> JSON through the command, sc
                                "json.load(open(sys.argv[2])))\" '" + json_out.string() + "' '" + schema.string() + "'";
   CHECK(std::system(validate.c_str()) == 0);
 }
+
+TEST_CASE("--scale multiplies every length, rounded once: a power of two is exact both ways, 1e-3 then 1e3 within 2 ulp") {
+  const hardpack::testing::TemporaryDirectory dir("hardpack-interop-scale");
+  const Packing original = jittered_crystal(3, 60);
+  const std::string path = (dir / "scaled.data").string();
+  auto scaled = [&](const Packing& packing, double scale) {
+    hardpack::export_packing(path, PackingFormat::lammps_data, packing, {});
+    hardpack::ReadOptions options;
+    options.scale = scale;
+    return hardpack::import_packing(path, PackingFormat::lammps_data, options).packing;
+  };
+  auto within_ulps = [](const std::vector<double>& a, const std::vector<double>& b, double ulps) {
+    std::size_t outside = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) outside += std::abs(a[k] - b[k]) > ulps * (std::nextafter(std::abs(b[k]), 1e300) - std::abs(b[k]));
+    return outside;
+  };
+
+  const Packing metres = scaled(original, 1e-3);
+  // Each length is the product, rounded once (a position in [0, L) stays in [0, L)).
+  std::size_t not_products = 0;
+  for (std::size_t k = 0; k < original.positions.size(); ++k) not_products += metres.positions[k] != original.positions[k] * 1e-3;
+  for (std::size_t i = 0; i < original.size(); ++i) not_products += metres.radii[i] != original.radii[i] * 1e-3;
+  for (int a = 0; a < 3; ++a) not_products += metres.box[a] != original.box[a] * 1e-3;
+  CHECK(not_products == 0);
+  // Relative gaps, the physics of a hard-particle packing, do not depend on the unit (to rounding).
+  double worst_gap = 0;
+  for (std::size_t j = 1; j < original.size(); ++j)
+    worst_gap = std::max(worst_gap, std::abs(hardpack::testing::relative_gap(metres, 0, j) - hardpack::testing::relative_gap(original, 0, j)));
+  CHECK(worst_gap < 1e-14);
+
+  const Packing back = scaled(metres, 1e3);
+  CHECK(within_ulps(back.positions, original.positions, 2) == 0);
+  CHECK(within_ulps(back.radii, original.radii, 2) == 0);
+  CHECK(within_ulps(back.box, original.box, 2) == 0);
+
+  const Packing eighth = scaled(scaled(original, 0.125), 8);
+  CHECK(bit_identical(eighth.positions, original.positions));
+  CHECK(bit_identical(eighth.radii, original.radii));
+  CHECK(eighth.box == original.box);
+}

@@ -129,7 +129,9 @@ ImportedPacking read_extended_xyz(const std::string& path, const ReadOptions& op
 
   const auto cell = split_fields(lattice->second);
   if (cell.size() != 9) lines.fail("expected nine numbers in Lattice, got " + std::to_string(cell.size()));
-  double lo[3] = {0, 0, 0}, hi[3];
+  BoxBounds bounds;
+  double* lo = bounds.lo;
+  double* hi = bounds.hi;
   for (int a = 0; a < 9; ++a) {
     const double value = lines.to_number(cell[a], "a Lattice component");
     if (a % 4 == 0 && !(value > 0)) lines.fail("the Lattice's diagonal must be > 0, got '" + std::string(cell[a]) + "'");
@@ -159,13 +161,14 @@ ImportedPacking read_extended_xyz(const std::string& path, const ReadOptions& op
     for (int a = 0; a < 3; ++a) record.x[a] = lines.to_number(fields[*columns.position + a], std::string(1, "xyz"[a]));
     record.radius = lines.to_number(fields[*columns.radius], "radius");
     record.line = lines.number();
+    record.id = k;
     records.push_back(record);
   }
   while (lines.next())
     if (!split_fields(lines.line()).empty())
       lines.fail("expected the end of the file after " + std::to_string(count) + " particles (files of several frames are not supported)");
 
-  ImportedPacking result = packing_from_records(records, lo, hi, path, options.wrap);
+  ImportedPacking result = packing_from_records(records, bounds, path, options);
   if (!periodic[2] && result.packing.dimension != 2)
     fail_at_line(path, comment_line, "pbc is F along z but not every z is 0: only a 2D packing may be non-periodic along z");
   return result;

@@ -69,9 +69,15 @@ PackingFormat packing_format_of_path(const std::string& path) {
                         "': name it with --from or --to, one of " + packing_format_list());
 }
 
-ImportedPacking import_packing(const std::string& path, PackingFormat format, const ReadOptions& options) {
+namespace {
+
+ImportedPacking read_packing(const std::string& path, PackingFormat format, const ReadOptions& options) {
   switch (format) {
-    case PackingFormat::json: return {load_packing(path), {}, false, ""};
+    case PackingFormat::json: {
+      ImportedPacking imported;
+      imported.packing = load_packing(path);
+      return imported;
+    }
     case PackingFormat::lammps_data: return read_lammps_data(path, options);
     case PackingFormat::lammps_dump: return read_lammps_dump(path, options);
     case PackingFormat::extended_xyz: return read_extended_xyz(path, options);
@@ -80,6 +86,32 @@ ImportedPacking import_packing(const std::string& path, PackingFormat format, co
     case PackingFormat::xyzd: return read_xyzd(path, options);
   }
   throw std::logic_error("import_packing: unhandled format");
+}
+
+void refuse(const std::string& option, const std::string& reason) { throw ValidationError(option + ": " + reason); }
+
+}  // namespace
+
+ImportedPacking import_packing(const std::string& path, PackingFormat format, const ReadOptions& options) {
+  ImportedPacking imported = read_packing(path, format, options);
+  if (options.scale != 1) scale_lengths(imported.packing, options.scale);
+  return imported;
+}
+
+void check_options_apply(PackingFormat from, PackingFormat to, const ConversionRequest& request) {
+  const std::string input = "does not apply to " + packing_format_name(from) + " input";
+  if (request.read.wrap && (from == PackingFormat::json || from == PackingFormat::xyzd))
+    refuse("--wrap", input + (from == PackingFormat::json ? " (its positions lie in [0, L))" : " (always wrapped)"));
+  if (!request.read.box.empty() && (from == PackingFormat::json || from == PackingFormat::extended_xyz))
+    refuse("--box", input + " (the file's box is used)");
+  if (request.read.xyzd_diameters != XyzdDiameters::automatic && from != PackingFormat::xyzd)
+    refuse("--xyzd-diameters", input + " (only to xyzd)");
+  if (request.density && to != PackingFormat::lammps_data)
+    refuse("--density", "does not apply to " + packing_format_name(to) + " output (only to lammps-data)");
+  if (request.contact_forces && from != PackingFormat::lammps_dump && from != PackingFormat::lammps_data)
+    refuse("--contact-forces", input + ": the forces name atoms by their LAMMPS IDs, so the packing must be a lammps-dump or lammps-data file");
+  if (request.contact_forces && to != PackingFormat::json)
+    refuse("--contact-forces", "does not apply to " + packing_format_name(to) + " output: only a json packing holds contact forces");
 }
 
 void check_no_overlaps(const ImportedPacking& imported, const std::string& path, double tolerance) {

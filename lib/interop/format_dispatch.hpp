@@ -21,7 +21,21 @@ PackingFormat packing_format_of_path(const std::string& path);
 // "json, lammps-data (.data .lammpsdata), ...": for usage and error messages.
 std::string packing_format_list();
 
+// Reads the file, then multiplies every length by options.scale (scale_lengths).
 ImportedPacking import_packing(const std::string& path, PackingFormat format, const ReadOptions& options);
+
+// What a conversion asks of the formats besides reading and writing them.
+struct ConversionRequest {
+  ReadOptions read;
+  bool density = false;         // a LAMMPS data density was given
+  bool contact_forces = false;  // a dump local file of contact forces is to be imported
+};
+
+// Options that do not apply to the input or output format are errors, never ignored: ValidationError
+// naming the option and the format. --wrap: every input but json and xyzd (which are in [0, L) or
+// always wrapped); --box: every input but json and extxyz; --xyzd-diameters: xyzd input; --density:
+// lammps-data output; contact forces: lammps-dump or lammps-data input (their atom IDs) to json output.
+void check_options_apply(PackingFormat from, PackingFormat to, const ConversionRequest& request);
 
 // Overlaps are errors for a hard-particle packing: throws ValidationError naming the file, the
 // count of pairs whose relative gap is below -tolerance, and the worst pair with where it is in the file.

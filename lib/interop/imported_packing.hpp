@@ -21,15 +21,21 @@ enum class XyzdDiameters {
 
 struct ReadOptions {
   bool wrap = false;           // fold positions outside the periodic box back in, instead of rejecting them
-  std::vector<double> box;     // box lengths for formats that may lack them (text columns, .xyzd)
+  // Box lengths, in the file's units: for formats that may lack them (text columns, .xyzd), and in
+  // place of LAMMPS box bounds written with fewer digits than a double holds (they must agree).
+  std::vector<double> box;
   XyzdDiameters xyzd_diameters = XyzdDiameters::automatic;
+  double scale = 1;            // every length read is multiplied by this (scale_lengths)
 };
 
 struct ImportedPacking {
   Packing packing;
   std::vector<std::uint64_t> origins;  // per particle: its line, or its byte offset in a binary file
   bool origins_are_bytes = false;
+  std::vector<std::uint64_t> ids;      // per particle: its atom ID in a LAMMPS file (empty for other formats)
+  std::optional<std::uint64_t> timestep;  // of the snapshot read from a LAMMPS dump
   std::string note;                    // how the importer read the file, when it had to choose
+  std::vector<std::string> warnings;   // what the user should know about the file's precision
 
   // "line 12", "byte 320", or "particle 3" when origins are not known.
   std::string where(std::size_t particle) const;
@@ -39,17 +45,40 @@ struct ImportedPacking {
   std::optional<std::string> append(const double* x, double radius, std::uint64_t origin, bool wrap);
 };
 
-// A particle as the three-coordinate formats (LAMMPS, extended XYZ) hold it, and its line.
+// A particle as the three-coordinate formats (LAMMPS, extended XYZ) hold it, its line and its ID
+// (the record's index where the format has none).
 struct ParticleRecord {
   double x[3];
   double radius;
   std::uint64_t line;
+  std::uint64_t id;
 };
 
-// The packing of records in the box [lo, hi) per axis: positions relative to lo, in the records'
-// order. A 2D packing travels through these formats with every z exactly 0 in a z range that
-// straddles 0; such a file is read as 2D. A record that does not fit fails with "path:line: ...".
-ImportedPacking packing_from_records(const std::vector<ParticleRecord>& records, const double lo[3], const double hi[3],
-                                     const std::string& path, bool wrap);
+// Orders records by ID; an ID that appears twice fails with "path:line: <id_name> N appears twice",
+// the later of its lines.
+void sort_by_id(std::vector<ParticleRecord>& records, const std::string& path, const std::string& id_name);
+
+// The box [lo, hi) per axis, and for LAMMPS files the bounds' text and line, which tell how
+// precisely the file wrote them (an empty text: not known).
+struct BoxBounds {
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  std::string lo_text[3], hi_text[3];
+  std::uint64_t line[3] = {0, 0, 0};
+};
+
+// The packing of records in the box: positions relative to lo, in the records' order. A 2D packing
+// travels through these formats with every z exactly 0 in a z range that straddles 0; such a file is
+// read as 2D. A record that does not fit fails with "path:line: ...".
+// options.box, when given, replaces each length hi - lo and must agree with it to the written
+// digits: |L - (hi - lo)| <= half_unit(lo) + half_unit(hi) (plus 4 ulp). Without it, bounds that
+// are not written at full precision leave a warning that says to pass --box.
+ImportedPacking packing_from_records(const std::vector<ParticleRecord>& records, const BoxBounds& bounds,
+                                     const std::string& path, const ReadOptions& options);
+
+// Multiplies every length (box, positions, radii) by scale, each rounded once: the unit conversion
+// of `convert --scale`. A position that rounds up to its scaled box length is the same periodic point
+// as 0 and becomes 0. Exact, and exactly undone by 1 / scale, when scale is a power of two; else each
+// length is within 1/2 ulp of the exact product, and scale then 1 / scale returns it within 2 ulp.
+void scale_lengths(Packing& packing, double scale);
 
 }  // namespace hardpack

@@ -21,7 +21,7 @@ struct Header {
   std::uint64_t atoms = 0;
   std::uint64_t atom_types = 0;
   bool has_atoms = false;
-  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  BoxBounds bounds;
   bool has_axis[3] = {false, false, false};
 };
 
@@ -29,9 +29,13 @@ void read_header_line(const TextLines& lines, const std::vector<std::string_view
   static const char* const bounds[3][2] = {{"xlo", "xhi"}, {"ylo", "yhi"}, {"zlo", "zhi"}};
   for (int a = 0; a < 3; ++a) {
     if (fields.size() == 4 && fields[2] == bounds[a][0] && fields[3] == bounds[a][1]) {
-      header.lo[a] = lines.to_number(fields[0], bounds[a][0]);
-      header.hi[a] = lines.to_number(fields[1], bounds[a][1]);
-      if (!(header.hi[a] > header.lo[a])) lines.fail(std::string(bounds[a][1]) + " must be greater than " + bounds[a][0]);
+      BoxBounds& box = header.bounds;
+      box.lo[a] = lines.to_number(fields[0], bounds[a][0]);
+      box.hi[a] = lines.to_number(fields[1], bounds[a][1]);
+      if (!(box.hi[a] > box.lo[a])) lines.fail(std::string(bounds[a][1]) + " must be greater than " + bounds[a][0]);
+      box.lo_text[a] = fields[0];
+      box.hi_text[a] = fields[1];
+      box.line[a] = lines.number();
       header.has_axis[a] = true;
       return;
     }
@@ -56,13 +60,8 @@ void skip_section(TextLines& lines, std::uint64_t count, const std::string& sect
   }
 }
 
-struct AtomLine {
-  std::uint64_t id;
-  ParticleRecord record;
-};
-
-std::vector<AtomLine> read_atoms(TextLines& lines, std::uint64_t count) {
-  std::vector<AtomLine> atoms;
+std::vector<ParticleRecord> read_atoms(TextLines& lines, std::uint64_t count) {
+  std::vector<ParticleRecord> atoms;
   atoms.reserve(count);
   while (atoms.size() < count) {
     lines.require_next(std::to_string(count) + " lines in the Atoms section (one per atom)");
@@ -71,13 +70,14 @@ std::vector<AtomLine> read_atoms(TextLines& lines, std::uint64_t count) {
     if (fields.size() != 7 && fields.size() != 10)
       lines.fail("expected 'atom-ID atom-type diameter density x y z' (atom_style sphere, optionally with 3 image flags), got " +
                  std::to_string(fields.size()) + " fields");
-    AtomLine atom{lines.to_count(fields[0], "atom-ID"), {}};
+    ParticleRecord atom{};
+    atom.id = lines.to_count(fields[0], "atom-ID");
     lines.to_count(fields[1], "atom-type");
-    atom.record.radius = lines.to_number(fields[2], "diameter") / 2;
-    if (!(atom.record.radius > 0)) lines.fail("diameter must be > 0 (0 is a point particle), got '" + std::string(fields[2]) + "'");
+    atom.radius = lines.to_number(fields[2], "diameter") / 2;
+    if (!(atom.radius > 0)) lines.fail("diameter must be > 0 (0 is a point particle), got '" + std::string(fields[2]) + "'");
     lines.to_number(fields[3], "density");
-    for (int a = 0; a < 3; ++a) atom.record.x[a] = lines.to_number(fields[4 + a], std::string(1, "xyz"[a]));
-    atom.record.line = lines.number();
+    for (int a = 0; a < 3; ++a) atom.x[a] = lines.to_number(fields[4 + a], std::string(1, "xyz"[a]));
+    atom.line = lines.number();
     atoms.push_back(atom);
   }
   return atoms;
@@ -112,7 +112,7 @@ ImportedPacking read_lammps_data(const std::string& path, const ReadOptions& opt
   TextLines lines(path);
   lines.require_next("a title line");
   Header header;
-  std::vector<AtomLine> atoms;
+  std::vector<ParticleRecord> atoms;
   bool has_atoms_section = false;
   while (lines.next()) {
     const auto fields = split_fields(before_comment(lines.line()));
@@ -146,15 +146,8 @@ ImportedPacking read_lammps_data(const std::string& path, const ReadOptions& opt
   if (!has_atoms_section) fail_at_line(path, lines.number(), "expected an Atoms section, got the end of the file");
   if (atoms.empty()) fail_at_line(path, lines.number(), "the file holds no atoms");
 
-  std::sort(atoms.begin(), atoms.end(), [](const AtomLine& a, const AtomLine& b) { return a.id < b.id; });
-  std::vector<ParticleRecord> records;
-  for (std::size_t k = 0; k < atoms.size(); ++k) {
-    if (k > 0 && atoms[k].id == atoms[k - 1].id)
-      fail_at_line(path, std::max(atoms[k].record.line, atoms[k - 1].record.line),
-                   "atom-ID " + std::to_string(atoms[k].id) + " appears twice");
-    records.push_back(atoms[k].record);
-  }
-  return packing_from_records(records, header.lo, header.hi, path, options.wrap);
+  sort_by_id(atoms, path, "atom-ID");
+  return packing_from_records(atoms, header.bounds, path, options);
 }
 
 }  // namespace hardpack

@@ -1,38 +1,40 @@
 #include "interop/lammps_dump.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cstdint>
 #include <optional>
 
+#include "interop/dump_items.hpp"
 #include "interop/text_lines.hpp"
 
 namespace hardpack {
 namespace {
 
-constexpr std::string_view item_prefix = "ITEM:";
-
 struct Snapshot {
   std::optional<std::uint64_t> atoms;
-  std::optional<std::array<double, 6>> bounds;  // xlo xhi ylo yhi zlo zhi
+  std::optional<BoxBounds> bounds;
+  std::optional<std::uint64_t> timestep;
 };
 
-std::array<double, 6> read_box_bounds(TextLines& lines, const std::vector<std::string_view>& flags) {
+BoxBounds read_box_bounds(TextLines& lines, const std::vector<std::string_view>& flags) {
   if (std::find(flags.begin(), flags.end(), "xy") != flags.end()) lines.fail("triclinic boxes (xy xz yz tilt) are not supported");
   if (flags.size() != 3) lines.fail("expected three boundary flags after BOX BOUNDS, such as 'pp pp pp'");
   for (int a = 0; a < 3; ++a)
     if (flags[a] != "pp")
       lines.fail("boundary '" + std::string(flags[a]) + "' along " + "xyz"[a] +
                  ": hardpack packings are periodic in every direction (expected 'pp')");
-  std::array<double, 6> bounds{};
+  BoxBounds bounds;
   for (int a = 0; a < 3; ++a) {
     const std::string axis(1, "xyz"[a]);
     lines.require_next(axis + "lo " + axis + "hi");
     const auto fields = split_fields(lines.line());
     if (fields.size() != 2) lines.fail("expected '" + axis + "lo " + axis + "hi', got " + std::to_string(fields.size()) + " fields");
-    bounds[2 * a] = lines.to_number(fields[0], axis + "lo");
-    bounds[2 * a + 1] = lines.to_number(fields[1], axis + "hi");
-    if (!(bounds[2 * a + 1] > bounds[2 * a])) lines.fail(axis + "hi must be greater than " + axis + "lo");
+    bounds.lo[a] = lines.to_number(fields[0], axis + "lo");
+    bounds.hi[a] = lines.to_number(fields[1], axis + "hi");
+    if (!(bounds.hi[a] > bounds.lo[a])) lines.fail(axis + "hi must be greater than " + axis + "lo");
+    bounds.lo_text[a] = fields[0];
+    bounds.hi_text[a] = fields[1];
+    bounds.line[a] = lines.number();
   }
   return bounds;
 }
@@ -46,7 +48,8 @@ std::optional<std::size_t> column_of(const std::vector<std::string_view>& column
   return std::nullopt;
 }
 
-ImportedPacking read_atoms(TextLines& lines, const std::vector<std::string_view>& header, const Snapshot& snapshot, bool wrap) {
+ImportedPacking read_atoms(TextLines& lines, const std::vector<std::string_view>& header, const Snapshot& snapshot,
+                           const ReadOptions& options) {
   if (!snapshot.atoms) lines.fail("expected 'ITEM: NUMBER OF ATOMS' before 'ITEM: ATOMS'");
   if (!snapshot.bounds) lines.fail("expected 'ITEM: BOX BOUNDS' before 'ITEM: ATOMS'");
   if (*snapshot.atoms == 0) lines.fail("the snapshot holds no atoms");
@@ -60,7 +63,7 @@ ImportedPacking read_atoms(TextLines& lines, const std::vector<std::string_view>
   if (!axis[0] || !axis[1] || !axis[2] || !(radius || diameter))
     lines.fail("expected columns x y z (or xu yu zu) and radius (or diameter)");
 
-  std::vector<std::pair<std::uint64_t, ParticleRecord>> atoms;
+  std::vector<ParticleRecord> atoms;
   atoms.reserve(*snapshot.atoms);
   for (std::uint64_t k = 0; k < *snapshot.atoms; ++k) {
     lines.require_next(std::to_string(*snapshot.atoms) + " atom lines");
@@ -72,19 +75,13 @@ ImportedPacking read_atoms(TextLines& lines, const std::vector<std::string_view>
     for (int a = 0; a < 3; ++a) record.x[a] = lines.to_number(fields[*axis[a]], std::string(columns[*axis[a]]));
     record.radius = radius ? lines.to_number(fields[*radius], "radius") : lines.to_number(fields[*diameter], "diameter") / 2;
     record.line = lines.number();
-    atoms.emplace_back(id ? lines.to_count(fields[*id], "id") : k, record);
+    record.id = id ? lines.to_count(fields[*id], "id") : k;
+    atoms.push_back(record);
   }
-  std::stable_sort(atoms.begin(), atoms.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<ParticleRecord> records;
-  for (std::size_t k = 0; k < atoms.size(); ++k) {
-    if (k > 0 && atoms[k].first == atoms[k - 1].first)
-      fail_at_line(lines.path(), std::max(atoms[k].second.line, atoms[k - 1].second.line),
-                   "id " + std::to_string(atoms[k].first) + " appears twice in the snapshot");
-    records.push_back(atoms[k].second);
-  }
-  const auto& b = *snapshot.bounds;
-  const double lo[3] = {b[0], b[2], b[4]}, hi[3] = {b[1], b[3], b[5]};
-  return packing_from_records(records, lo, hi, lines.path(), wrap);
+  sort_by_id(atoms, lines.path(), "id");
+  ImportedPacking result = packing_from_records(atoms, *snapshot.bounds, lines.path(), options);
+  result.timestep = snapshot.timestep;
+  return result;
 }
 
 }  // namespace
@@ -108,26 +105,19 @@ ImportedPacking read_lammps_dump(const std::string& path, const ReadOptions& opt
   TextLines lines(path);
   std::optional<ImportedPacking> last;
   Snapshot snapshot;
-  while (lines.next()) {
-    const std::string_view line = lines.line();
-    if (split_fields(line).empty()) continue;
-    if (!line.starts_with(item_prefix)) lines.fail("expected an 'ITEM:' line, got '" + std::string(line.substr(0, 40)) + "'");
-    const auto words = split_fields(line.substr(item_prefix.size()));
-    const std::string item = words.empty() ? "" : std::string(words[0]);
-    if (item == "TIMESTEP" || item == "UNITS" || item == "TIME") {
-      lines.require_next("the value of ITEM: " + item);
-      if (item == "TIMESTEP") snapshot = {};
-    } else if (item == "NUMBER" && words.size() == 3 && words[1] == "OF" && words[2] == "ATOMS") {
-      lines.require_next("the number of atoms");
-      const auto fields = split_fields(lines.line());
-      if (fields.size() != 1) lines.fail("expected the number of atoms alone on the line");
-      snapshot.atoms = lines.to_count(fields[0], "the number of atoms");
-    } else if (item == "BOX" && words.size() >= 2 && words[1] == "BOUNDS") {
-      snapshot.bounds = read_box_bounds(lines, {words.begin() + 2, words.end()});
+  while (const auto words = next_dump_item(lines)) {
+    const std::string item = words->empty() ? "" : (*words)[0];
+    if (item == "TIMESTEP") {
+      snapshot = {};
+      snapshot.timestep = dump_item_count(lines, "the timestep");
+    } else if (item == "NUMBER" && words->size() == 3 && (*words)[1] == "OF" && (*words)[2] == "ATOMS") {
+      snapshot.atoms = dump_item_count(lines, "the number of atoms");
+    } else if (item == "BOX" && words->size() >= 2 && (*words)[1] == "BOUNDS") {
+      snapshot.bounds = read_box_bounds(lines, {words->begin() + 2, words->end()});
     } else if (item == "ATOMS") {
-      last = read_atoms(lines, {words.begin() + 1, words.end()}, snapshot, options.wrap);
+      last = read_atoms(lines, {words->begin() + 1, words->end()}, snapshot, options);
     } else {
-      lines.fail("expected ITEM: TIMESTEP, NUMBER OF ATOMS, BOX BOUNDS or ATOMS, got '" + std::string(line) + "'");
+      lines.fail("expected ITEM: TIMESTEP, NUMBER OF ATOMS, BOX BOUNDS or ATOMS, got '" + lines.line() + "'");
     }
   }
   if (!last) fail_at_line(path, lines.number(), "expected an 'ITEM: ATOMS' snapshot, got the end of the file");

@@ -1,5 +1,6 @@
 #include "interop/text_lines.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +33,57 @@ std::string format_double(double x) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.17g", x);
   return buffer;
+}
+
+namespace {
+
+// The significant digits of a decimal number (no leading or trailing zeros; empty for zero) and the
+// power of ten of its last written digit.
+struct DecimalDigits {
+  std::string significant;
+  int first_power = 0;  // power of ten of the first significant digit
+  int last_written_power = 0;
+};
+
+DecimalDigits decimal_digits(std::string_view text) {
+  DecimalDigits result;
+  const std::size_t exponent_at = text.find_first_of("eE");
+  int exponent = 0;
+  if (exponent_at != std::string_view::npos) {
+    std::string_view exponent_text = text.substr(exponent_at + 1);
+    if (!exponent_text.empty() && exponent_text.front() == '+') exponent_text.remove_prefix(1);
+    std::from_chars(exponent_text.data(), exponent_text.data() + exponent_text.size(), exponent);
+  }
+  const std::string_view mantissa = text.substr(0, exponent_at);
+  const std::size_t point = mantissa.find('.');
+  const int integer_digits = static_cast<int>(point == std::string_view::npos ? mantissa.size() : point) -
+                             (!mantissa.empty() && (mantissa.front() == '-' || mantissa.front() == '+'));
+  int power = exponent + integer_digits - 1;  // of the next mantissa digit
+  result.last_written_power = power + 1;
+  for (char c : mantissa) {
+    if (c < '0' || c > '9') continue;
+    if (!result.significant.empty() || c != '0') {
+      if (result.significant.empty()) result.first_power = power;
+      result.significant += c;
+    }
+    result.last_written_power = power--;
+  }
+  while (!result.significant.empty() && result.significant.back() == '0') result.significant.pop_back();
+  return result;
+}
+
+}  // namespace
+
+WrittenPrecision written_precision(std::string_view text) {
+  const DecimalDigits written = decimal_digits(text);
+  const DecimalDigits exact = decimal_digits(format_double(parse_finite(text).value_or(NAN)));
+  constexpr int fewest_significant_digits = 6;  // %g
+  const double half_unit =
+      written.significant.empty()
+          ? 0.0
+          : 0.5 * std::pow(10.0, std::min(written.last_written_power, written.first_power - fewest_significant_digits + 1));
+  return {half_unit,
+          written.significant == exact.significant && written.first_power == exact.first_power};
 }
 
 void append_number(std::string& text, double x, char separator) {

@@ -22,6 +22,20 @@ std::optional<double> parse_finite(std::string_view text);
 // 17 significant digits: every double written this way reads back to itself.
 std::string format_double(double x);
 
+// How precisely a decimal number is written. half_unit bounds how far the value read may lie from the
+// value the writer rounded: half a unit in the last digit written, or in the 6th significant digit
+// when fewer are written (LIGGGHTS's %g keeps 6 and strips trailing zeros); 0 for zero, which %g
+// writes only for zero. "8.15443" -> 5e-6, "10" -> 5e-5, "1.0000000000000000e+01" -> 5e-16.
+// full_precision: the text has the significant digits that format_double writes for the value it
+// reads as (trailing zeros aside), so it comes from a writer that keeps every double (LAMMPS's
+// %.16e, hardpack's %.17g), not one that rounds (LIGGGHTS's %g).
+struct WrittenPrecision {
+  double half_unit;
+  bool full_precision;
+};
+// Of a field that parse_finite accepts.
+WrittenPrecision written_precision(std::string_view text);
+
 // Appends the separator and x at 17 significant digits: the writers' row builder.
 void append_number(std::string& text, double x, char separator = ' ');
 

@@ -1,9 +1,11 @@
 // hardpack convert: a packing from one file format to another (JSON, LAMMPS data and dump, extended
-// XYZ, CSV and text columns, PackingGeneration's .xyzd), checked for overlaps before anything is written.
+// XYZ, CSV and text columns, PackingGeneration's .xyzd), checked for overlaps before anything is written;
+// optionally with the contact forces of a LAMMPS/LIGGGHTS dump local file.
 #include <chrono>
 #include <cstdio>
 
 #include "commands.hpp"
+#include "interop/contact_forces.hpp"
 #include "interop/format_dispatch.hpp"
 #include "interop/text_lines.hpp"
 #include "provenance.hpp"
@@ -15,9 +17,10 @@ namespace {
 struct ConvertOptions {
   std::string input, output;
   std::optional<PackingFormat> from, to;
-  ReadOptions read;
+  ConversionRequest request;
   double overlap_tolerance = 1e-6;
   double density = 1.0;
+  std::string contact_forces;
 };
 
 double positive_number(const std::string& text, const std::string& option) {
@@ -48,11 +51,13 @@ ConvertOptions parse(const Arguments& args) {
     auto value = [&](const char* name) { return option_value(args, k, name); };
     if (a == "--from") o.from = packing_format_named(value("--from"));
     else if (a == "--to") o.to = packing_format_named(value("--to"));
-    else if (a == "--box") o.read.box = box_lengths_of(value("--box"));
-    else if (a == "--wrap") o.read.wrap = true;
-    else if (a == "--xyzd-diameters") o.read.xyzd_diameters = xyzd_diameters_named(value("--xyzd-diameters"));
+    else if (a == "--box") o.request.read.box = box_lengths_of(value("--box"));
+    else if (a == "--wrap") o.request.read.wrap = true;
+    else if (a == "--xyzd-diameters") o.request.read.xyzd_diameters = xyzd_diameters_named(value("--xyzd-diameters"));
+    else if (a == "--scale") o.request.read.scale = positive_number(value("--scale"), "--scale");
     else if (a == "--overlap-tolerance") o.overlap_tolerance = positive_number(value("--overlap-tolerance"), "--overlap-tolerance");
-    else if (a == "--density") o.density = positive_number(value("--density"), "--density");
+    else if (a == "--density") o.density = positive_number(value("--density"), "--density"), o.request.density = true;
+    else if (a == "--contact-forces") o.contact_forces = value("--contact-forces"), o.request.contact_forces = true;
     else if (!a.empty() && a[0] == '-') throw ValidationError("unknown option " + a);
     else files.push_back(a);
   }
@@ -71,8 +76,13 @@ int convert(const Arguments& args) {
   const PackingFormat from = o.from ? *o.from : packing_format_of_path(o.input);
   const PackingFormat to = o.to ? *o.to : packing_format_of_path(o.output);
 
-  const ImportedPacking imported = import_packing(o.input, from, o.read);
+  check_options_apply(from, to, o.request);
+
+  const ImportedPacking imported = import_packing(o.input, from, o.request.read);
+  for (const std::string& warning : imported.warnings) std::fprintf(stderr, "hardpack convert: warning: %s\n", warning.c_str());
   check_no_overlaps(imported, o.input, o.overlap_tolerance);
+  std::optional<ContactForces> forces;
+  if (o.request.contact_forces) forces = read_contact_forces(o.contact_forces, imported, o.input);
 
   WriteOptions write;
   write.lammps_density = o.density;
@@ -81,12 +91,22 @@ int convert(const Arguments& args) {
   write.json_members["provenance"]["inputs"] = {o.input};
   write.json_members["provenance"]["input_format"] = packing_format_name(from);
   if (!imported.note.empty()) write.json_members["provenance"]["import_note"] = imported.note;
+  if (!imported.warnings.empty()) write.json_members["provenance"]["import_warnings"] = imported.warnings;
+  if (o.request.read.scale != 1) write.json_members["provenance"]["length_scale"] = o.request.read.scale;
+  if (forces) {
+    write.json_members["contact_forces"] = contact_forces_json(forces->contacts);
+    write.json_members["provenance"]["inputs"].push_back(o.contact_forces);
+  }
   export_packing(o.output, to, imported.packing, write);
 
   std::fprintf(stderr, "hardpack convert: %zu particles (%dD, phi = %.6f) from %s (%s) to %s (%s)%s%s\n",
                imported.packing.size(), imported.packing.dimension, imported.packing.packing_fraction(), o.input.c_str(),
                packing_format_name(from).c_str(), o.output.c_str(), packing_format_name(to).c_str(),
                imported.note.empty() ? "" : "; ", imported.note.c_str());
+  if (forces)
+    std::fprintf(stderr, "hardpack convert: %zu contact forces from %s (timestep %llu; %zu pairs listed twice, counted once)\n",
+                 forces->contacts.size(), o.contact_forces.c_str(), static_cast<unsigned long long>(forces->timestep),
+                 forces->duplicates);
   return 0;
 }
 

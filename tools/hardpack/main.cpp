@@ -31,7 +31,7 @@ commands:
   merge SHARD.json ... -o RESULT.json [--csv FILE] [--plots DIR]
                        combine the shard results of one enumeration
   convert IN OUT [--from FMT] [--to FMT] [--box L1,L2[,L3]] [--wrap] [--overlap-tolerance X]
-                 [--density RHO] [--xyzd-diameters porosity|contact|stored]
+                 [--density RHO] [--xyzd-diameters porosity|contact|stored] [--scale S] [--contact-forces DUMP]
                        a packing between formats: json, lammps-data, lammps-dump, extxyz, csv, text, xyzd
   render PACKING -o PICTURE.png [--from FMT] [--view projection|slice|both] [--contact-tolerance X] [--max-panels K]
                        draw a packing (2D disks with contacts and rattlers; 3D projection and slice) or
