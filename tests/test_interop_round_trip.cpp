@@ -20,6 +20,7 @@
 #include "core/geometry.hpp"
 #include "core/random.hpp"
 #include "interop/format_dispatch.hpp"
+#include "interop/text_lines.hpp"
 #include "interop/xyzd.hpp"
 #include "io/packing_json.hpp"
 #include "scene/scene.hpp"
@@ -206,4 +207,20 @@ TEST_CASE("--scale multiplies every length, rounded once: a power of two is exac
   CHECK(bit_identical(eighth.positions, original.positions));
   CHECK(bit_identical(eighth.radii, original.radii));
   CHECK(eighth.box == original.box);
+}
+
+TEST_CASE("--scale: a position whose product rounds up to the scaled box length is the periodic point 0") {
+  const hardpack::testing::TemporaryDirectory dir("hardpack-interop-scale-edge");
+  // x is the double just below L, and x * S rounds to the same double as L * S.
+  const double length = 3.0208659064716081, x = std::nextafter(length, 0.0), scale = 1.897;
+  REQUIRE(x * scale == length * scale);
+  const std::string path = (dir / "edge.txt").string();
+  std::ofstream(path) << "# box: " << hardpack::format_double(length) << " 1\n" << hardpack::format_double(x) << " 0.5 0.1\n";
+  hardpack::ReadOptions options;
+  options.scale = scale;
+  const Packing scaled = hardpack::import_packing(path, PackingFormat::text, options).packing;
+  CHECK(scaled.box[0] == length * scale);
+  CHECK(scaled.positions[0] == 0);
+  CHECK(scaled.positions[1] == 0.5 * scale);
+  CHECK(scaled.radii[0] == 0.1 * scale);
 }
