@@ -247,6 +247,13 @@ TEST_CASE("--box restores LAMMPS box bounds written at low precision, and must a
                    "1 1 1 1 1 1 1\n2 1 1 1 5 5 5\n");
   CHECK(hardpack::import_packing(data.string(), PackingFormat::lammps_data, {}).warnings.size() == 1);
   CHECK(hardpack::import_packing(data.string(), PackingFormat::lammps_data, exact).packing.box == exact.box);
+
+  // Extended XYZ keeps no bound text to check --box against: refused, not ignored.
+  const fs::path xyz = dir / "packing.xyz";
+  write_text(xyz, "1\n" + xyz_comment + "X 1 1 1 0.5\n");
+  hardpack::ReadOptions four;
+  four.box = {4, 4, 4};
+  CHECK(import_error(xyz, four).find(xyz.string() + ": --box does not apply") == 0);
 }
 
 TEST_CASE("hardpack convert: an option that does not apply to the input or output format is an error, exit 2") {

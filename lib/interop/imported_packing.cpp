@@ -58,6 +58,7 @@ std::vector<double> box_lengths(const BoxBounds& bounds, int dimension, const st
     const double written = bounds.hi[a] - bounds.lo[a];
     const std::string axis(1, "xyz"[a]);
     if (bounds.lo_text[a].empty()) {
+      if (!options.box.empty()) throw ValidationError(path + ": --box does not apply: the file's box is used");
       lengths.push_back(written);
       continue;
     }

@@ -70,8 +70,9 @@ struct BoxBounds {
 // travels through these formats with every z exactly 0 in a z range that straddles 0; such a file is
 // read as 2D. A record that does not fit fails with "path:line: ...".
 // options.box, when given, replaces each length hi - lo and must agree with it to the written
-// digits: |L - (hi - lo)| <= half_unit(lo) + half_unit(hi) (plus 4 ulp). Without it, bounds that
-// are not written at full precision leave a warning that says to pass --box.
+// digits: |L - (hi - lo)| <= half_unit(lo) + half_unit(hi) (plus 4 ulp); bounds without their text
+// (extended XYZ) refuse it. Without it, bounds that are not written at full precision leave a
+// warning that says to pass --box.
 ImportedPacking packing_from_records(const std::vector<ParticleRecord>& records, const BoxBounds& bounds,
                                      const std::string& path, const ReadOptions& options);
 
