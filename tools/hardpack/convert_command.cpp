@@ -1,11 +1,13 @@
 // hardpack convert: a packing from one file format to another (JSON, LAMMPS data and dump, extended
-// XYZ, CSV and text columns, PackingGeneration's .xyzd), checked for overlaps before anything is written.
+// XYZ, CSV and text columns, PackingGeneration's .xyzd), checked for overlaps before anything is written;
+// optionally with the contact forces of a LAMMPS/LIGGGHTS dump local file.
 #include <chrono>
 #include <cstdio>
 #include <optional>
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "interop/contact_forces.hpp"
 #include "interop/format_dispatch.hpp"
 #include "io/output_claim.hpp"
 #include "provenance.hpp"
@@ -17,9 +19,10 @@ namespace {
 struct ConvertOptions {
   std::string input, output;
   std::optional<PackingFormat> from, to;
-  ReadOptions read;
+  ConversionRequest request;
   double overlap_tolerance = 1e-6;
   double density = 1.0;
+  std::string contact_forces;
 };
 
 ConvertOptions parse(const Arguments& args) {
@@ -35,40 +38,41 @@ ConvertOptions parse(const Arguments& args) {
                .set = [&](const std::string& v) { o.from = packing_format_named(v); }});
   line.option({.name = "--to", .value = "FMT", .help = "the output format", .default_shown = "by OUT's extension",
                .set = [&](const std::string& v) { o.to = packing_format_named(v); }});
-  line.option({.name = "--box", .value = "L1,L2[,L3]", .help = "box lengths for inputs that may lack them (csv, text, xyzd)",
+  line.option({.name = "--box", .value = "L1,L2[,L3]", .help = "box lengths for inputs that may lack them (csv, text, xyzd) or hold them at low precision (LAMMPS data, dump)",
                .default_shown = "from the file",
                .set = [&](const std::string& v) {
-                 for (const std::string& length : list_value(v)) o.read.box.push_back(number_value(length, positive));
-                 if (o.read.box.size() != 2 && o.read.box.size() != 3)
+                 for (const std::string& length : list_value(v)) o.request.read.box.push_back(number_value(length, positive));
+                 if (o.request.read.box.size() != 2 && o.request.read.box.size() != 3)
                    throw ValidationError("must be L1,L2 or L1,L2,L3, got '" + v + "'");
                }});
   line.option({.name = "--wrap", .help = "fold positions outside the periodic box back in (else they are errors)",
-               .set = set_to(o.read.wrap, true)});
+               .set = set_to(o.request.read.wrap, true)});
   line.option({.name = "--xyzd-diameters", .value = choice_placeholder(choice_names(diameters)),
                .help = "the final diameters of a .xyzd file: scaled to the .nfo's final porosity, to the closest pair touching, or as "
                        "stored",
                .default_shown = "porosity when the .nfo gives it, else contact",
-               .set = [&](const std::string& v) { o.read.xyzd_diameters = choice_value(v, diameters); }});
+               .set = [&](const std::string& v) { o.request.read.xyzd_diameters = choice_value(v, diameters); }});
   line.option({.name = "--overlap-tolerance", .value = "X",
                .help = "relative gap below -X is an overlap, an error", .default_shown = shown(o.overlap_tolerance),
                .set = [&](const std::string& v) { o.overlap_tolerance = number_value(v, positive); }});
   line.option({.name = "--density", .value = "RHO", .help = "the density column of a LAMMPS data file",
-               .default_shown = shown(o.density), .set = [&](const std::string& v) { o.density = number_value(v, positive); }});
+               .default_shown = shown(o.density), .set = [&](const std::string& v) {
+                 o.density = number_value(v, positive);
+                 o.request.density = true;
+               }});
+  line.option({.name = "--scale", .value = "S",
+               .help = "multiply every length (box, positions from the box's lower corner, radii) by S", .default_shown = "1",
+               .set = [&](const std::string& v) { o.request.read.scale = number_value(v, positive); }});
+  line.option({.name = "--contact-forces", .value = "LOCAL.dump",
+               .help = "the contact forces of a LAMMPS/LIGGGHTS dump local file, into the json packing's contact_forces",
+               .set = [&](const std::string& v) {
+                 o.contact_forces = v;
+                 o.request.contact_forces = true;
+               }});
   line.parse(args);
-  // An option that the input's reader or the output's writer does not take would be silently ignored.
-  if (line.given("--box") || line.given("--wrap") || line.given("--xyzd-diameters")) {
-    const PackingFormat from = o.from ? *o.from : packing_format_of_path(o.input);
-    const ReadOptionsTaken taken = read_options_taken(from);
-    for (const auto& [option, applies] : {std::pair<std::string, bool>{"--box", taken.box}, {"--wrap", taken.wrap},
-                                          {"--xyzd-diameters", taken.xyzd_diameters}})
-      if (line.given(option) && !applies)
-        throw ValidationError(option + ": does not apply to " + packing_format_name(from) + " input");
-  }
-  if (line.given("--density")) {
-    const PackingFormat to = o.to ? *o.to : packing_format_of_path(o.output);
-    if (to != PackingFormat::lammps_data)
-      throw ValidationError("--density: does not apply to " + packing_format_name(to) + " output (lammps-data only)");
-  }
+  const PackingFormat from = o.from ? *o.from : packing_format_of_path(o.input);
+  const PackingFormat to = o.to ? *o.to : packing_format_of_path(o.output);
+  check_options_apply(from, to, o.request);
   return o;
 }
 
@@ -78,12 +82,14 @@ int convert(const Arguments& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();
   const ConvertOptions o = parse(args);
-  const OutputClaim claim({o.input}, {o.output});
+  const OutputClaim claim({o.input, o.contact_forces}, {o.output});
   const PackingFormat from = o.from ? *o.from : packing_format_of_path(o.input);
   const PackingFormat to = o.to ? *o.to : packing_format_of_path(o.output);
-
-  const ImportedPacking imported = import_packing(o.input, from, o.read);
+  const ImportedPacking imported = import_packing(o.input, from, o.request.read);
+  for (const std::string& warning : imported.warnings) std::fprintf(stderr, "hardpack convert: warning: %s\n", warning.c_str());
   check_no_overlaps(imported, o.input, o.overlap_tolerance);
+  std::optional<ContactForces> forces;
+  if (o.request.contact_forces) forces = read_contact_forces(o.contact_forces, imported, o.input);
 
   WriteOptions write;
   write.lammps_density = o.density;
@@ -92,12 +98,22 @@ int convert(const Arguments& args) {
   write.json_members["provenance"]["inputs"] = {o.input};
   write.json_members["provenance"]["input_format"] = packing_format_name(from);
   if (!imported.note.empty()) write.json_members["provenance"]["import_note"] = imported.note;
+  if (!imported.warnings.empty()) write.json_members["provenance"]["import_warnings"] = imported.warnings;
+  if (o.request.read.scale != 1) write.json_members["provenance"]["length_scale"] = o.request.read.scale;
+  if (forces) {
+    write.json_members["contact_forces"] = contact_forces_json(forces->contacts);
+    write.json_members["provenance"]["inputs"].push_back(o.contact_forces);
+  }
   export_packing(o.output, to, imported.packing, write);
 
   std::fprintf(stderr, "hardpack convert: %zu particles (%dD, phi = %.6f) from %s (%s) to %s (%s)%s%s\n",
                imported.packing.size(), imported.packing.dimension, imported.packing.packing_fraction(), o.input.c_str(),
                packing_format_name(from).c_str(), o.output.c_str(), packing_format_name(to).c_str(),
                imported.note.empty() ? "" : "; ", imported.note.c_str());
+  if (forces)
+    std::fprintf(stderr, "hardpack convert: %zu contact forces from %s (timestep %llu; %zu pairs listed twice, counted once)\n",
+                 forces->contacts.size(), o.contact_forces.c_str(), static_cast<unsigned long long>(forces->timestep),
+                 forces->duplicates);
   return 0;
 }
 
