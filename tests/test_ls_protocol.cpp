@@ -6,7 +6,6 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -19,6 +18,7 @@
 
 #include "analysis/contact_network.hpp"
 #include "analysis/packing_metrics.hpp"
+#include "core/interrupt.hpp"
 #include "ls/ls_protocol.hpp"
 #include "scene/scene.hpp"
 #include "support/brute_force_overlap.hpp"
@@ -279,14 +279,13 @@ TEST_CASE("the same scene and seed give bit-identical packings; so do the calend
 
 // Runs `scene` interrupted after `windows` windows, then resumes it from the checkpoint's JSON text.
 LsResult interrupted_and_resumed(const Scene& scene, std::uint64_t windows) {
-  std::atomic<bool> interrupt{false};
   std::uint64_t seen = 0;
   LsControl control;
-  control.interrupt = &interrupt;
   control.progress = [&](const LsProgress&) {
-    if (++seen == windows) interrupt.store(true);
+    if (++seen == windows) hardpack::request_interrupt();
   };
   const LsResult stopped = run_ls(scene, control);
+  hardpack::clear_interrupt();
   REQUIRE(stopped.interrupted);
   REQUIRE(stopped.stop_reason == "interrupted");
   // The run stops at the first checkpoint window at or after the interrupt.
@@ -332,6 +331,41 @@ TEST_CASE("an interrupted run resumed from its checkpoint's JSON text gives the 
     check_resume(jamming_scene(3, 64, false, 2, 0.1));
   }
   SUBCASE("NVE equilibration and measurement, 2D N = 200") { check_resume(nve_scene(2, 200, 0.5, 5, 10, 2)); }
+}
+
+// The finish stops for an interrupt before its first program here (the CLI test stops one inside a
+// solve): the packing is the compression's, the checkpoint is in stage "linear_programming", and the
+// run resumed from it repeats the finish, giving the uninterrupted result bit for bit.
+TEST_CASE("an interrupt in the linear-programming finish: the compression's packing, and a resume repeats the finish") {
+  const Scene scene = jamming_scene(3, 64, false, 2, 0.1);
+  const LsResult whole = run_ls(scene);
+  REQUIRE(whole.finish_programs > 0);
+  LsControl control;
+  std::optional<double> fraction_at_finish;
+  control.progress = [&](const LsProgress& p) {
+    if (p.stage != "linear_programming") return;
+    fraction_at_finish = p.packing_fraction;
+    hardpack::request_interrupt();
+  };
+  const LsResult stopped = run_ls(scene, control);
+  hardpack::clear_interrupt();
+  REQUIRE(fraction_at_finish);
+  CHECK(stopped.interrupted);
+  CHECK(stopped.stop_reason == "interrupted");
+  CHECK(stopped.finish_programs == 0);
+  CHECK(stopped.checkpoint.stage == "linear_programming");
+  CHECK(stopped.packing_fraction == *fraction_at_finish);
+  CHECK(stopped.packing.packing_fraction() < whole.packing.packing_fraction());
+  CHECK(hardpack::testing::smallest_relative_gap(stopped.packing) >= -1e-12);
+  const LsCheckpoint checkpoint =
+      hardpack::checkpoint_from_json(json::parse(hardpack::checkpoint_to_json(stopped.checkpoint).dump()));
+  LsControl resume;
+  resume.resume = &checkpoint;
+  const LsResult resumed = run_ls(scene, resume);
+  CHECK_FALSE(resumed.interrupted);
+  check_same_run(whole, resumed);
+  CHECK(resumed.finish_programs == whole.finish_programs);
+  CHECK(resumed.contact_tolerance == whole.contact_tolerance);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "certify/backbone_pairs.hpp"
 #include "certify/sparse_lp.hpp"
+#include "core/interrupt.hpp"
 #include "core/random.hpp"
 
 namespace hardpack {
@@ -81,6 +82,7 @@ CollectiveJamming compute_collective_jamming(const Packing& packing, const std::
     // and needs tens of pivots instead of thousands (measured, 3D N = 1000: 6758 for the first, 12-24
     // for the others; the dual simplex from the bounds needs ~2x more for the first).
     model->primal();
+    throw_if_interrupted("the collective-jamming program");
     if (model->isProvenOptimal()) {
       ++result.objectives_solved;
       const double* y = model->primalColumnSolution();

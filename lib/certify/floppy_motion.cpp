@@ -12,6 +12,7 @@
 
 #include "certify/rigidity_matrix.hpp"
 #include "certify/sparse_lp.hpp"
+#include "core/interrupt.hpp"
 #include "core/random.hpp"
 
 namespace hardpack {
@@ -63,6 +64,7 @@ FloppyMotions find_floppy_motions(const Packing& packing, const std::vector<std:
   for (Eigen::Index m = 0; m < x.cols(); ++m)
     for (Eigen::Index k = 0; k < columns; ++k) x(k, m) = normal(engine);
   for (int it = 0; it < options.iterations; ++it) {
+    throw_if_interrupted("the floppy motions");
     x = factor.solve(x);
     if (factor.info() != Eigen::Success || !x.allFinite()) return finish();
     x.colwise().normalize();

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "certify/sparse_lp.hpp"
+#include "core/interrupt.hpp"
 
 namespace hardpack {
 namespace {
@@ -71,6 +72,7 @@ std::pair<bool, std::vector<double>> solve_force_program(const Packing& packing,
   // Every cost is >= 0 (0 on forces, 1 on residuals), so the slack basis with every column at zero
   // is dual feasible: the dual simplex starts there (measured ~4x fewer iterations than the primal).
   model->dual();
+  throw_if_interrupted("the force-balance program");
   const double* solution = model->primalColumnSolution();
   return {model->isProvenOptimal(), std::vector<double>(solution, solution + contacts.size())};
 }

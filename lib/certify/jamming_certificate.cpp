@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "certify/sparse_lp.hpp"
+#include "core/interrupt.hpp"
 
 namespace hardpack {
 namespace {
@@ -107,6 +108,10 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   c.options = options;
   c.network = compute_contact_network(packing, {options.contact_tolerance});
   c.network_seconds = seconds_since(start);
+  // Between the pieces, besides within the programs and the floppy motions' iterations; a
+  // factorisation runs to its end (~1 s at N = 1e4).
+  const auto poll = [] { throw_if_interrupted("the jamming certificate"); };
+  poll();
   std::vector<std::uint8_t> backbone(packing.size());
   for (std::size_t i = 0; i < packing.size(); ++i) backbone[i] = !c.network.rattler[i];
   const bool any_backbone = c.network.backbone_particles > 0;
@@ -115,6 +120,7 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   std::vector<BackbonePair> contacts = backbone_pairs(packing, backbone, options.contact_tolerance);
   if (options.linear_algebra_first && any_backbone)
     c.rigidity = compute_contact_rigidity(packing, contacts, backbone, pinned, options.rigidity);
+  poll();
   // A floppy network: floppy motions may show it not jammed without a program.
   if (options.linear_algebra_first && any_backbone && !c.rigidity.rigid)
     c.floppy = find_floppy_motions(packing, backbone, c.network.coordination, options.collective, options.floppy);
@@ -122,7 +128,9 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
                               options.max_unjammed_fraction * static_cast<double>(c.network.backbone_particles);
   ForceBalanceOptions force_options = options.force;
   force_options.solve_program = force_options.solve_program && options.linear_programs && !floppy_decides;
+  poll();
   c.force_balance = compute_force_balance(packing, backbone, std::move(contacts), force_options, c.rigidity.self_stress);
+  poll();
   const ForceBalance& f = c.force_balance;
   c.forces_balanced = f.solved && f.residual_per_contact <= options.force_tolerance;
   // The proof needs a network loaded everywhere by a balancing stress, and rigid. When the stress
@@ -139,6 +147,7 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   if (c.rigidity.rigid && c.forces_balanced && !loaded.empty() && loaded.size() < f.contacts.size()) {
     c.rigidity = compute_contact_rigidity(packing, loaded, backbone, pinned, options.rigidity);
     c.rigidity_of_loaded_contacts = true;
+    poll();
   }
   if (c.forces_balanced && c.rigidity.rigid && c.rigidity.contacts == loaded.size()) {
     // The stress margin makes the proof rigorous despite the forces' residual r = R^T f: a motion

@@ -91,6 +91,8 @@ struct JammingCertificate {
   double network_seconds = 0, total_seconds = 0;
 };
 
+// Throws Interrupted (core/interrupt.hpp) once an interrupt is requested: a certificate is whole or
+// absent, never a verdict from a program stopped early.
 JammingCertificate certify_jamming(const Packing& packing, const JammingCertificateOptions& options = {});
 
 // The certificate as a JSON object: verdict, counts, tolerances, timings, the unjammed particles and

@@ -1,9 +1,25 @@
 #include "certify/sparse_lp.hpp"
 
+#include <ClpEventHandler.hpp>
 #include <ClpSimplex.hpp>
 #include <CoinPackedMatrix.hpp>
 
+#include "core/interrupt.hpp"
+
 namespace hardpack {
+
+namespace {
+
+// Ends a solve at the next iteration (or factorisation) once an interrupt is requested: CLP then
+// returns with status 5, "stopped by event". A program at N = 1e4 runs for minutes between the
+// callers' own polls.
+class InterruptEvents : public ClpEventHandler {
+ public:
+  int event(Event) override { return interrupt_requested() ? 0 : -1; }
+  ClpEventHandler* clone() const override { return new InterruptEvents(*this); }
+};
+
+}  // namespace
 
 int SparseLp::add_column(double lower, double upper, double cost) {
   column_lower.push_back(lower);
@@ -36,6 +52,8 @@ std::unique_ptr<ClpSimplex> make_clp_model(const SparseLp& lp) {
                      lp.row_lower.data(), lp.row_upper.data());
   model->setPrimalTolerance(lp_tolerance);
   model->setDualTolerance(lp_tolerance);
+  const InterruptEvents events;
+  model->passInEventHandler(&events);  // copied by the model
   return model;
 }
 

@@ -28,7 +28,9 @@ inline constexpr double lp_infinity = std::numeric_limits<double>::max();  // CL
 // (unknowns of order one): CLP's defaults are 1e-7.
 inline constexpr double lp_tolerance = 1e-9;
 
-// A silent CLP model of the program, tolerances set; minimises unless told otherwise.
+// A silent CLP model of the program, tolerances set; minimises unless told otherwise. Its solves stop
+// at the next iteration once an interrupt is requested (core/interrupt.hpp), leaving the model not
+// proven optimal: callers check interrupt_requested() before reading a failure into the status.
 std::unique_ptr<ClpSimplex> make_clp_model(const SparseLp& lp);
 
 }  // namespace hardpack

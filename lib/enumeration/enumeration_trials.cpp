@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "analysis/packing_metrics.hpp"
+#include "core/interrupt.hpp"
 #include "core/random.hpp"
 #include "ls/ls_protocol.hpp"
 #include "mc/run_mc_growth.hpp"
@@ -24,12 +25,14 @@ EnumerationTrial run_enumeration_trial(const Scene& scene, std::uint64_t index) 
   trial.index = index;
   if (scene.protocol == Scene::ProtocolKind::mc) {
     const McResult result = run_mc_growth(scene, index);
+    if (result.interrupted) throw Interrupted("an enumeration trial");
     trial.packing = result.packing;
     trial.contact_tolerance = result.contact_tolerance;
   } else {
     Scene trial_scene = scene;
     trial_scene.seed = stream_seed(scene.seed, RandomStream::trial, index);
     const LsResult result = run_ls(trial_scene);
+    if (result.interrupted) throw Interrupted("an enumeration trial");
     trial.packing = result.packing;
     trial.contact_tolerance = result.contact_tolerance;
   }
@@ -42,17 +45,21 @@ std::vector<EnumerationTrial> run_enumeration_trials(const Scene& scene, const s
                                                      unsigned threads,
                                                      const std::function<void(std::size_t)>& trials_done) {
   std::vector<EnumerationTrial> trials(indices.size());
+  std::vector<std::uint8_t> finished(indices.size(), 0);  // one writer per element
   std::atomic<std::size_t> next{0};
   std::size_t done = 0;
   std::exception_ptr failure;
   std::mutex mutex;  // guards done, failure and the callback
   const auto work = [&] {
-    for (std::size_t k; (k = next.fetch_add(1)) < indices.size();) {
+    for (std::size_t k; !interrupt_requested() && (k = next.fetch_add(1)) < indices.size();) {
       try {
         trials[k] = run_enumeration_trial(scene, indices[k]);
+        finished[k] = 1;
         const std::lock_guard lock(mutex);
         ++done;
         if (trials_done) trials_done(done);
+      } catch (const Interrupted&) {
+        return;  // the trial is dropped; the others stop at their next check
       } catch (...) {
         const std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -65,7 +72,11 @@ std::vector<EnumerationTrial> run_enumeration_trials(const Scene& scene, const s
   work();
   pool.clear();  // joins
   if (failure) std::rethrow_exception(failure);
-  return trials;
+  std::vector<EnumerationTrial> kept;
+  kept.reserve(done);
+  for (std::size_t k = 0; k < trials.size(); ++k)
+    if (finished[k]) kept.push_back(std::move(trials[k]));
+  return kept;
 }
 
 }  // namespace hardpack

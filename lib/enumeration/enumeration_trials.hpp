@@ -27,10 +27,14 @@ struct EnumerationTrial {
   PackingInvariants invariants;
 };
 
+// Throws Interrupted (core/interrupt.hpp) when an interrupt stopped the trial's run.
 EnumerationTrial run_enumeration_trial(const Scene& scene, std::uint64_t index);
 
 // The given trials on `threads` threads; the result is in the order of `indices` whatever the threads.
-// `trials_done` is called (one thread at a time) with the number of finished trials.
+// `trials_done` is called (one thread at a time) with the number of finished trials. Once an
+// interrupt is requested no trial starts and those under way stop (LS at their next checkpoint
+// window, MC at their next iteration): the result then holds the finished trials alone, fewer than
+// `indices`, each the same as in an uninterrupted run.
 std::vector<EnumerationTrial> run_enumeration_trials(const Scene& scene, const std::vector<std::uint64_t>& indices,
                                                      unsigned threads,
                                                      const std::function<void(std::size_t)>& trials_done = {});

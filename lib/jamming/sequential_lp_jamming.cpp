@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 
@@ -12,6 +13,7 @@
 #include "analysis/pair_search.hpp"
 #include "certify/backbone_pairs.hpp"
 #include "certify/sparse_lp.hpp"
+#include "core/interrupt.hpp"
 
 namespace hardpack {
 namespace {
@@ -44,8 +46,8 @@ std::vector<std::tuple<std::uint32_t, std::uint32_t, int>> pair_keys(const std::
   return keys;
 }
 
-// One program at step bound D around the current packing.
-Step solve_step(const Packing& packing, double bound, Basis& basis) {
+// One program at step bound D around the current packing; none when an interrupt stopped the solver.
+std::optional<Step> solve_step(const Packing& packing, double bound, Basis& basis) {
   const std::size_t n = packing.size();
   const int d = packing.dimension;
   const double mean_diameter = packing.mean_diameter();
@@ -88,6 +90,7 @@ Step solve_step(const Packing& packing, double bound, Basis& basis) {
   } else {
     model->primal();  // from dx = 0, e = 0: feasible
   }
+  if (interrupt_requested()) return std::nullopt;
   basis.columns.resize(columns);
   for (int c = 0; c < columns; ++c) basis.columns[c] = model->getColumnStatus(c);
   basis.rows.clear();
@@ -144,7 +147,12 @@ SequentialLpJamming jam_by_sequential_lp(const Packing& start, const SequentialL
   double factor = 1;
   Basis basis;
   while (result.programs < options.max_programs) {
-    const Step step = solve_step(packing, bound, basis);
+    const std::optional<Step> solved = interrupt_requested() ? std::nullopt : solve_step(packing, bound, basis);
+    if (!solved) {
+      result.interrupted = true;
+      break;
+    }
+    const Step& step = *solved;
     ++result.programs;
     result.last_growth = step.growth;
     result.last_step = bound;

@@ -42,6 +42,9 @@ struct SequentialLpJamming {
   double last_step = 0;              // D of the last program, absolute length
   std::size_t last_pairs = 0;        // pairs in the last program
   bool converged = false;            // last_growth < growth_tolerance
+  // An interrupt was requested (core/interrupt.hpp): the solver stopped within an iteration, and the
+  // packing is that of the last completed step (overlap-free like every step).
+  bool interrupted = false;
   double seconds = 0;                // wall time
 };
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/geometry.hpp"
+#include "core/interrupt.hpp"
 #include "core/random.hpp"
 #include "edmd/calendar_queue.hpp"
 #include "edmd/event_driven_md.hpp"
@@ -55,19 +56,29 @@ class LsRun {
   LsResult run() {
     LsResult result;
     while (state_.stage != "done") {
-      if (state_.stage == "start") {
-        start_window();
-      } else if (state_.stage == "compress") {
-        compress_window();
-      } else if (state_.stage == "equilibrate" || state_.stage == "measure") {
-        nve_window();
+      if (state_.stage == "linear_programming") {
+        stop_reason_ = "reduced_pressure";  // the only stop that leads to the finish
+        jam_exactly();
       } else {
-        throw std::runtime_error("checkpoint: unknown stage \"" + state_.stage + "\"");
+        if (state_.stage == "start") {
+          start_window();
+        } else if (state_.stage == "compress") {
+          compress_window();
+        } else if (state_.stage == "equilibrate" || state_.stage == "measure") {
+          nve_window();
+        } else {
+          throw std::runtime_error("checkpoint: unknown stage \"" + state_.stage + "\"");
+        }
+        ++state_.windows;
       }
-      ++state_.windows;
+      if (state_.stage == "linear_programming") {  // the finish was interrupted
+        result.interrupted = true;
+        stop_reason_ = "interrupted";
+        break;
+      }
       if (control_.progress) control_.progress(progress());
       const bool at_checkpoint = state_.windows % ls_windows_per_checkpoint == 0;
-      if (state_.stage != "done" && at_checkpoint && control_.interrupt && control_.interrupt->load()) {
+      if (state_.stage != "done" && at_checkpoint && interrupt_requested()) {
         result.interrupted = true;
         stop_reason_ = "interrupted";
         break;
@@ -231,22 +242,31 @@ class LsRun {
     rescale_to_unit_temperature();
     if (compression_should_stop()) {
       if (protocol_.finish == JammingFinish::linear_programming && stop_reason_ == "reduced_pressure") jam_exactly();
-      enter("done");
+      else enter("done");
     }
   }
 
   // The linear-programming finish: the packing at the stop pressure, jammed exactly. Every radius
-  // grows by the same factor, so the state stays (positions, scale).
+  // grows by the same factor, so the state stays (positions, scale). An interrupt leaves the state
+  // as the compression left it, in stage "linear_programming": the programs depend on the packing
+  // alone, so a run resumed there repeats them and gives the uninterrupted result. The packing they
+  // had reached is kept for this run's result.
   void jam_exactly() {
+    enter("linear_programming");
     if (control_.progress) control_.progress({"linear_programming", packing_fraction(state_.scale), state_.reduced_pressure,
                                               state_.collisions, state_.time});
-    const SequentialLpJamming jammed = jam_by_sequential_lp(current_packing());
-    state_.positions = jammed.packing.positions;
-    state_.scale *= 1 + jammed.total_growth;
+    SequentialLpJamming jammed = jam_by_sequential_lp(current_packing());
     finish_programs_ = jammed.programs;
     finish_growth_ = jammed.total_growth;
     finish_converged_ = jammed.converged;
     finish_seconds_ = jammed.seconds;
+    if (jammed.interrupted) {
+      interrupted_finish_ = std::move(jammed.packing);
+      return;
+    }
+    state_.positions = jammed.packing.positions;
+    state_.scale *= 1 + jammed.total_growth;
+    enter("done");
   }
 
   Packing current_packing() const {
@@ -293,16 +313,16 @@ class LsRun {
   }
 
   LsResult finish_result(LsResult result) {
-    result.packing = current_packing();
+    result.packing = interrupted_finish_ ? *interrupted_finish_ : current_packing();
     result.reduced_pressure = state_.reduced_pressure;
-    result.packing_fraction = packing_fraction(state_.scale);
+    result.packing_fraction = packing_fraction(interrupted_finish_ ? state_.scale * (1 + finish_growth_) : state_.scale);
     result.collisions = state_.collisions;
     result.events = state_.events;
     result.time = state_.time;
     result.kinetic_temperature = kinetic_temperature();
     result.stop_reason = stop_reason_;
     result.finish = jamming_finish_name(protocol_.finish);
-    const bool jammed_exactly = finish_programs_ > 0;
+    const bool jammed_exactly = finish_programs_ > 0 && !interrupted_finish_;
     result.contact_tolerance = jammed_exactly ? sequential_lp_contact_tolerance
                                               : contact_tolerance_for_pressure(state_.reduced_pressure);
     result.finish_programs = finish_programs_;
@@ -339,6 +359,7 @@ class LsRun {
   double finish_growth_ = 0;
   bool finish_converged_ = false;
   double finish_seconds_ = 0;
+  std::optional<Packing> interrupted_finish_;
 };
 
 template <int Dim>

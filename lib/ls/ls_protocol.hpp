@@ -4,7 +4,6 @@
 // rescaled to kT = 1 every `rescale_period` collisions per particle, until the reduced pressure
 // (or another stop criterion) is reached; a jamming finish follows. Growth rate 0 is an NVE run that
 // reports the equilibrium pressure.
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -21,7 +20,8 @@ namespace hardpack {
 inline constexpr double start_growth_rate = 0.5;
 
 // Every this many windows the engine is rebuilt from the state alone: a checkpoint window, where an
-// interrupt is honoured and from which a resumed run continues bit for bit.
+// interrupt (core/interrupt.hpp) is honoured and from which a resumed run continues bit for bit. The
+// linear-programming finish stops within a solver iteration (see LsResult::interrupted).
 inline constexpr std::uint64_t ls_windows_per_checkpoint = 8;
 
 struct LsProgress {
@@ -35,7 +35,7 @@ struct LsProgress {
 // Everything a run needs to continue from a window boundary: the state is all there is, because the
 // engine rebuilds lists and events from it (EventDrivenMD::restart).
 struct LsCheckpoint {
-  std::string stage;  // "start", "compress", "equilibrate", "measure", "done"
+  std::string stage;  // "start", "compress", "linear_programming" (the finish), "equilibrate", "measure", "done"
   std::vector<double> positions, velocities;  // N * d, particle-major
   double scale = 0;                   // radius scale: r_i = relative_radius_i * scale
   double time = 0;                    // simulated time so far
@@ -53,7 +53,6 @@ LsCheckpoint checkpoint_from_json(const nlohmann::json& document);
 
 struct LsControl {
   std::function<void(const LsProgress&)> progress;   // called after every window
-  const std::atomic<bool>* interrupt = nullptr;       // checked after every window
   const LsCheckpoint* resume = nullptr;
 };
 
@@ -75,6 +74,9 @@ struct LsResult {
   double finish_growth = 0;      // radius factor - 1 that the programs added
   bool finish_converged = false;
   double finish_seconds = 0;
+  // An interrupt was requested: at a checkpoint window, or in the linear-programming finish, which
+  // then leaves `packing` as far as its programs had jammed it (overlap-free) and the checkpoint at
+  // the compression's end (a resumed run repeats the finish).
   bool interrupted = false;
   LsCheckpoint checkpoint;       // the final state (resumable when interrupted)
   double engine_bytes = 0;       // memory of the engine's data structures

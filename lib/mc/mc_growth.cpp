@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "core/geometry.hpp"
+#include "core/interrupt.hpp"
 #include "mc/growth_engine.hpp"
 
 namespace hardpack {
@@ -83,6 +84,11 @@ McRunSummary McGrowth::run(RandomEngine& random, const std::function<void(const 
   // Radius scale after each of the last tolerance_window iterations, oldest at the cursor.
   std::vector<double> window(std::max<std::uint64_t>(options.tolerance_window, 1), 0.0);
   for (std::uint64_t done = 0; state_->iterations < options.iterations; ++done) {
+    if (interrupt_requested()) {
+      McRunSummary stopped = summary();
+      stopped.interrupted = true;
+      return stopped;
+    }
     const McProgress step = iterate(random);
     if (progress) progress(step);
     double& oldest = window[done % window.size()];

@@ -41,6 +41,7 @@ struct McRunSummary {
   std::uint64_t iterations = 0;     // iterations done, by this object over its lifetime
   double last_relative_growth = 0;  // NaN before the first iteration
   double acceptance = 0;            // accepted / attempted moves over all iterations (NaN before any)
+  bool interrupted = false;         // run() stopped between iterations for an interrupt (core/interrupt.hpp)
 };
 
 // The engine behind run_mc_growth, for callers that choose their own box, radii and starting points
@@ -59,7 +60,8 @@ class McGrowth {
   // One iteration: a sweep of moves, then exact growth and adaptation of the displacement.
   McProgress iterate(RandomEngine& engine);
 
-  // Iterates until options.iterations in total or until the tolerance stops it.
+  // Iterates until options.iterations in total, until the tolerance stops it, or until an interrupt
+  // is requested (checked before every iteration).
   McRunSummary run(RandomEngine& engine, const std::function<void(const McProgress&)>& progress = {});
 
   McRunSummary summary() const;

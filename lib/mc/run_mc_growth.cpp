@@ -35,10 +35,12 @@ McResult run_mc_growth(const Scene& scene, std::uint64_t trial_index,
   result.last_relative_growth = summary.last_relative_growth;
   result.acceptance = summary.acceptance;
   result.displacement = growth.displacement();
-  if (scene.mc.finish == JammingFinish::linear_programming) {
+  result.interrupted = summary.interrupted;
+  if (scene.mc.finish == JammingFinish::linear_programming && !result.interrupted) {
     const SequentialLpJamming jammed = jam_by_sequential_lp(result.packing);
+    result.interrupted = jammed.interrupted;
     result.packing = jammed.packing;
-    result.contact_tolerance = sequential_lp_contact_tolerance;
+    if (!jammed.interrupted) result.contact_tolerance = sequential_lp_contact_tolerance;
     result.finish_programs = jammed.programs;
     result.finish_growth = jammed.total_growth;
   }

@@ -22,6 +22,9 @@ struct McResult {
   double displacement = 0;          // final half side of the trial moves, in particle radii
   int finish_programs = 0;           // linear programs of the finish (mc.finish = linear_programming)
   double finish_growth = 0;          // radius factor - 1 that they added
+  // An interrupt stopped the iterations (the finish is then skipped) or the finish's programs: the
+  // packing is the valid one reached so far.
+  bool interrupted = false;
   double wall_seconds = 0;
 };
 
@@ -32,6 +35,7 @@ struct McResult {
 // The starting points are uniform in the box, drawn from make_engine(seed, monte_carlo, trial_index),
 // which then drives the moves: the same scene and trial index give the same packing, bit for bit.
 // With mc.finish = linear_programming the packing is then jammed exactly (jamming/sequential_lp_jamming.hpp).
+// An interrupt (core/interrupt.hpp) ends the run early with McResult::interrupted.
 McResult run_mc_growth(const Scene& scene, std::uint64_t trial_index = 0,
                        const std::function<void(const McProgress&)>& progress = {});
 

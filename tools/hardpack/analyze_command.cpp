@@ -12,6 +12,7 @@
 #include "analysis_output.hpp"
 #include "analysis_report.hpp"
 #include "commands.hpp"
+#include "core/interrupt.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
 #include "scene/scene.hpp"
@@ -205,6 +206,9 @@ int analyze(const Arguments& args) {
   if (const auto text = overlap_warning(packing, tolerance, overlaps)) warn(*text);
   const ContactNetwork network = compute_contact_network(packing, {.gap_tolerance = tolerance});
   timings["contact_network"] = seconds_since(clock);
+  // An interrupt is seen after each piece (and within the certificate's programs): the analysis is
+  // written whole or not at all.
+  throw_if_interrupted("the contact network");
   // One tessellation for every section that reads it; its tetrahedra only for the triclinic cells.
   RadicalVoronoi tessellator({.tetrahedra = packing.dimension == 3 && selected(options, "triclinic")});
   const VoronoiResult* voronoi = nullptr;
@@ -217,6 +221,7 @@ int analyze(const Arguments& args) {
       tessellation_failure = std::string("the radical tessellation failed: ") + e.what();
     }
     timings["tessellation"] = seconds_since(clock);
+    throw_if_interrupted("the radical tessellation");
   }
 
   json analysis = {{"format", "hardpack-analysis"},
@@ -257,6 +262,7 @@ int analyze(const Arguments& args) {
       skip(section.name, e.what());
     }
     timings[section.name] = seconds_since(clock);
+    throw_if_interrupted(section.name);
   }
   analysis["skipped"] = skipped;
   analysis["warnings"] = warnings;

@@ -97,17 +97,23 @@ nlohmann::json run_trials(const EnumerateOptions& options, const Scene& scene, c
   for (const EnumerationTrial& t : trials) run.records.push_back({t.index, t.invariants, trial_packing_document(t)});
   nlohmann::json document = enumeration_document(run);
   if (shard_count > 1) document["shard"] = {{"index", shard_index}, {"count", shard_count}};
+  // Interrupted: the finished trials only, listed by index in trial_invariants.
+  document["interrupted"] = trials.size() < indices.size();
   if (!ranks) return document;
   const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(document);
   const std::vector<std::string> parts = world.gather(std::string(bytes.begin(), bytes.end()));
   if (world.rank() != 0) return nullptr;
   std::vector<nlohmann::json> documents;
   std::vector<std::string> names;
+  bool interrupted = false;
   for (const std::string& part : parts) {
     documents.push_back(nlohmann::json::from_cbor(part));
+    interrupted = interrupted || documents.back().value("interrupted", false);
     names.push_back("rank " + std::to_string(names.size()));
   }
-  return merge_enumerations(documents, names);
+  nlohmann::json merged = merge_enumerations(documents, names);
+  merged["interrupted"] = interrupted;
+  return merged;
 }
 
 }  // namespace
@@ -140,6 +146,12 @@ int enumerate(const Arguments& args) {
   if (!options.csv_path.empty()) write_file_atomically(options.csv_path, enumeration_csv(document));
   if (!options.plots_path.empty()) write_enumeration_plots(document, options.plots_path);
   if (options.output_path.empty() && options.csv_path.empty()) std::fputs(enumeration_csv(document).c_str(), stdout);
+  if (document["interrupted"].get<bool>()) {
+    std::fprintf(stderr, "hardpack enumerate: interrupted; wrote the %zu finished trials of %llu%s%s\n",
+                 document["assignments"].size(), static_cast<unsigned long long>(options.trials),
+                 options.output_path.empty() ? "" : " to ", options.output_path.c_str());
+    return 130;
+  }
   const nlohmann::json& separation = document["separation"];
   const double spread = separation["within_class"].get<double>(), tolerance = separation["tolerance"].get<double>();
   const nlohmann::json& gap = separation["between_classes"];

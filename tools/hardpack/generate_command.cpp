@@ -1,7 +1,5 @@
 // hardpack generate: a scene in, a jammed packing out.
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -9,6 +7,7 @@
 #include "analysis/packing_metrics.hpp"
 #include "certify/jamming_certificate.hpp"
 #include "commands.hpp"
+#include "core/interrupt.hpp"
 #include "io/packing_json.hpp"
 #include "ls/ls_protocol.hpp"
 #include "mc/run_mc_growth.hpp"
@@ -19,10 +18,6 @@
 namespace hardpack::cli {
 
 namespace {
-
-std::atomic<bool> interrupted{false};
-
-extern "C" void on_interrupt(int) { interrupted.store(true); }
 
 struct GenerateOptions {
   std::string scene_path, output_path, resume_path;
@@ -57,38 +52,66 @@ struct RunClock {
   double wall() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); }
 };
 
+// What write_packing wrote: the contact network for the summary line, and the phase an interrupt
+// stopped (empty: none).
+struct WrittenPacking {
+  ContactNetwork network;
+  std::string interrupted_during;
+};
+
 // The packing document (packing, scene as run, metrics, contacts, provenance), written atomically.
-// Returns the contact network for the summary line. `timings` go to the provenance.
-ContactNetwork write_packing(const GenerateOptions& options, const Scene& scene, const Packing& packing,
-                             double contact_tolerance, const nlohmann::json& run_metrics, bool was_interrupted,
+// `interrupted_during` names the phase of the run an interrupt stopped (empty: the run finished);
+// an interrupt during the certificate leaves the finished packing without one. `timings` go to the
+// provenance.
+WrittenPacking write_packing(const GenerateOptions& options, const Scene& scene, const Packing& packing,
+                             double contact_tolerance, const nlohmann::json& run_metrics, std::string interrupted_during,
                              const RunClock& clock, const nlohmann::json& timings = nlohmann::json::object()) {
   PackingReport report = report_packing(packing, contact_tolerance);
   nlohmann::json document = packing_to_json(packing);
   document["scene"] = scene_to_json(scene);
   report.metrics.update(run_metrics);
-  const bool jammed_run = !was_interrupted && !(scene.protocol == Scene::ProtocolKind::ls && scene.ls.growth_rate == 0);
+  const bool jammed_run =
+      interrupted_during.empty() && !(scene.protocol == Scene::ProtocolKind::ls && scene.ls.growth_rate == 0);
   const bool asked = options.certify == GenerateOptions::Certify::always;
   const bool certify = asked || (options.certify == GenerateOptions::Certify::by_size && jammed_run &&
                                  packing.size() <= certify_by_linear_algebra_up_to);
   nlohmann::json certify_seconds;
   if (certify) {
+    if (!options.quiet) std::fprintf(stderr, "jamming certificate of %zu particles\n", packing.size());
     JammingCertificateOptions certificate_options;
     certificate_options.contact_tolerance = contact_tolerance;
     certificate_options.linear_programs = asked || packing.size() <= certify_by_default_up_to;
-    nlohmann::json certificate = certificate_to_json(certify_jamming(packing, certificate_options));
-    // Metrics are a function of the packing (a resumed run must repeat them); timings go to provenance.
-    certify_seconds = certificate["seconds"];
-    certificate.erase("seconds");
-    report.metrics["jamming_certificate"] = certificate;
+    try {
+      nlohmann::json certificate = certificate_to_json(certify_jamming(packing, certificate_options));
+      // Metrics are a function of the packing (a resumed run must repeat them); timings go to provenance.
+      certify_seconds = certificate["seconds"];
+      certificate.erase("seconds");
+      report.metrics["jamming_certificate"] = certificate;
+    } catch (const Interrupted&) {
+      interrupted_during = "jamming_certificate";
+    }
   }
   document["metrics"] = report.metrics;
   document["contacts"] = report.contacts;
-  document["interrupted"] = was_interrupted;
+  document["interrupted"] = !interrupted_during.empty();
+  if (!interrupted_during.empty()) document["interrupted_during"] = interrupted_during;
   document["provenance"] = provenance("generate", clock.wall(), cpu_seconds() - clock.cpu_start);
   document["provenance"].update(timings);
   if (!certify_seconds.is_null()) document["provenance"]["certify_seconds"] = certify_seconds;
   save_json(options.output_path, document);
-  return std::move(report.network);
+  return {std::move(report.network), std::move(interrupted_during)};
+}
+
+// The message of a run that an interrupt stopped in a phase with nothing to resume.
+int report_interrupted(const GenerateOptions& options, const std::string& phase) {
+  if (phase == "jamming_certificate")
+    std::fprintf(stderr, "hardpack generate: interrupted during the jamming certificate; wrote the finished packing %s "
+                         "without one (hardpack certify %s gives it)\n",
+                 options.output_path.c_str(), options.output_path.c_str());
+  else
+    std::fprintf(stderr, "hardpack generate: interrupted during %s; wrote the packing so far to %s\n", phase.c_str(),
+                 options.output_path.c_str());
+  return 130;
 }
 
 
@@ -104,11 +127,12 @@ int generate_mc(const Scene& scene, const GenerateOptions& options) {
     line.show(text);
   });
   line.done();
-  const ContactNetwork network = write_packing(
+  const auto [network, interrupted_during] = write_packing(
       options, scene, result.packing, result.contact_tolerance,
       {{"iterations", result.iterations}, {"last_relative_growth", result.last_relative_growth}, {"acceptance", result.acceptance},
        {"jamming_finish", jamming_finish_name(scene.mc.finish)}},
-      false, clock);
+      result.interrupted ? "mc_growth" : "", clock);
+  if (!interrupted_during.empty()) return report_interrupted(options, interrupted_during);
   if (!options.quiet)
     std::fprintf(stderr, "phi %.6f  iterations %llu  Z_backbone %.4f  rattlers %zu  %.2f s\n", result.packing.packing_fraction(),
                  static_cast<unsigned long long>(result.iterations), network.backbone_coordination, network.rattlers,
@@ -143,7 +167,6 @@ int generate(const Arguments& args) {
   std::uint64_t last_collisions = resume ? resume->collisions : 0;
   auto last_time = clock.wall_start;
   LsControl control;
-  control.interrupt = &interrupted;
   if (resume) control.resume = &*resume;
   control.progress = [&](const LsProgress& p) {
     // The finish's programs report once, before they start: show that line whenever it comes.
@@ -159,18 +182,14 @@ int generate(const Arguments& args) {
                   static_cast<double>(p.collisions), rate);
     line.show(text);
   };
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
   const LsResult result = run_ls(scene, control);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   line.done();
 
   nlohmann::json run_metrics = {{"reduced_pressure", result.reduced_pressure}, {"collisions", result.collisions},
                                  {"events", result.events}, {"simulated_time", result.time},
                                  {"stop_reason", result.stop_reason}, {"jamming_finish", result.finish}};
   nlohmann::json timings = nlohmann::json::object();
-  if (result.finish_programs > 0) {
+  if (result.finish_programs > 0 || result.checkpoint.stage == "linear_programming") {
     run_metrics["linear_programming_finish"] = {{"programs", result.finish_programs},
                                                 {"radius_growth", result.finish_growth},
                                                 {"converged", result.finish_converged}};
@@ -180,16 +199,20 @@ int generate(const Arguments& args) {
     run_metrics["measured_time"] = result.measured_time;
     run_metrics["collision_rate_per_particle"] = result.collision_rate;
   }
-  const ContactNetwork network = write_packing(options, scene, result.packing, result.contact_tolerance, run_metrics,
-                                               result.interrupted, clock, timings);
+  // The stage is the phase: "start", "compress", "linear_programming", "equilibrate" or "measure".
+  const auto [network, interrupted_during] = write_packing(options, scene, result.packing, result.contact_tolerance,
+                                                           run_metrics, result.interrupted ? result.checkpoint.stage : "",
+                                                           clock, timings);
   if (result.interrupted) {
     save_json(checkpoint_path(options.output_path),
               {{"format", "hardpack-checkpoint"}, {"version", 1}, {"scene", scene_to_json(scene)},
                {"state", checkpoint_to_json(result.checkpoint)}});
-    std::fprintf(stderr, "hardpack generate: interrupted; wrote %s and checkpoint %s (continue with --resume)\n",
-                 options.output_path.c_str(), checkpoint_path(options.output_path).c_str());
+    std::fprintf(stderr, "hardpack generate: interrupted during %s; wrote %s and checkpoint %s (continue with --resume%s)\n",
+                 result.checkpoint.stage.c_str(), options.output_path.c_str(), checkpoint_path(options.output_path).c_str(),
+                 result.checkpoint.stage == "linear_programming" ? ", which repeats the finish's programs" : "");
     return 130;
   }
+  if (!interrupted_during.empty()) return report_interrupted(options, interrupted_during);
   if (!options.quiet)
     std::fprintf(stderr, "phi %.6f  p %.3e  Z_backbone %.4f  rattlers %zu  contacts %zu/%zu required  %.2f s\n",
                  result.packing_fraction, result.reduced_pressure, network.backbone_coordination, network.rattlers,
