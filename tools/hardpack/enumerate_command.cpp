@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <optional>
+#include <set>
 
 #include "commands.hpp"
 #include "enumeration/enumeration_document.hpp"
@@ -20,7 +21,7 @@ namespace hardpack::cli {
 namespace {
 
 struct EnumerateOptions {
-  std::string scene_path, output_path, csv_path, plots_path;
+  std::string scene_path, output_path, csv_path, plots_path, resume_path;
   std::uint64_t trials = 0;
   unsigned threads = 1;
   std::uint64_t shard_index = 0, shard_count = 1;
@@ -46,6 +47,7 @@ EnumerateOptions parse(const Arguments& args) {
     if (a == "-o" || a == "--output") o.output_path = value("-o");
     else if (a == "--csv") o.csv_path = value("--csv");
     else if (a == "--plots") o.plots_path = value("--plots");
+    else if (a == "--resume") o.resume_path = value("--resume");
     else if (a == "--trials") {
       o.trials = parse_count(value("--trials"), "--trials");
       trials_given = true;
@@ -78,14 +80,32 @@ EnumerateOptions parse(const Arguments& args) {
   return o;
 }
 
-// Runs this process's share of the trials (its shard, or its rank's under mpirun) and returns its
-// enumeration document; under mpirun rank 0 returns the documents of all ranks merged.
-nlohmann::json run_trials(const EnumerateOptions& options, const Scene& scene, const MpiWorld& world) {
+double tolerance_of(const EnumerateOptions& options, const Scene& scene) {
+  return options.tolerance.value_or(default_enumeration_tolerance(scene));
+}
+
+// The result that --resume continues, checked against this run up front (scene, K and tolerance, as
+// merge checks them), and the trials it holds.
+std::pair<nlohmann::json, std::set<std::uint64_t>> resumed_result(const EnumerateOptions& options, const Scene& scene) {
+  nlohmann::json previous = load_json(options.resume_path);
+  merge_enumerations({previous, enumeration_document({scene, options.trials, tolerance_of(options, scene), {}})},
+                     {options.resume_path, "this run (" + options.scene_path + ")"});
+  std::set<std::uint64_t> done;
+  for (const nlohmann::json& t : previous.at("trial_invariants")) done.insert(t.at("trial").get<std::uint64_t>());
+  return {std::move(previous), std::move(done)};
+}
+
+// Runs this process's share of the trials (its shard, or its rank's under mpirun) but those in
+// `done`, and returns its enumeration document; under mpirun rank 0 returns the documents of all
+// ranks merged.
+nlohmann::json run_trials(const EnumerateOptions& options, const Scene& scene, const MpiWorld& world,
+                          const std::set<std::uint64_t>& done) {
   const bool ranks = world.size() > 1;
   const std::uint64_t shard_index = ranks ? static_cast<std::uint64_t>(world.rank()) : options.shard_index;
   const std::uint64_t shard_count = ranks ? static_cast<std::uint64_t>(world.size()) : options.shard_count;
   std::vector<std::uint64_t> indices;
-  for (std::uint64_t k = shard_index; k < options.trials; k += shard_count) indices.push_back(k);
+  for (std::uint64_t k = shard_index; k < options.trials; k += shard_count)
+    if (!done.contains(k)) indices.push_back(k);
   ProgressLine line(options.quiet || world.rank() != 0);
   const std::vector<EnumerationTrial> trials =
       run_enumeration_trials(scene, indices, options.threads, [&](std::size_t done) {
@@ -93,7 +113,7 @@ nlohmann::json run_trials(const EnumerateOptions& options, const Scene& scene, c
       });
   line.done();
 
-  EnumerationRun run{scene, options.trials, options.tolerance.value_or(default_enumeration_tolerance(scene)), {}};
+  EnumerationRun run{scene, options.trials, tolerance_of(options, scene), {}};
   for (const EnumerationTrial& t : trials) run.records.push_back({t.index, t.invariants, trial_packing_document(t)});
   nlohmann::json document = enumeration_document(run);
   if (shard_count > 1) document["shard"] = {{"index", shard_index}, {"count", shard_count}};
@@ -127,16 +147,25 @@ int enumerate(const Arguments& args) {
     throw ValidationError("--shard: not under mpirun, whose ranks are the shards");
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();
+  std::pair<nlohmann::json, std::set<std::uint64_t>> previous;
+  if (!options.resume_path.empty()) previous = resumed_result(options, scene);
 
   nlohmann::json document;
   try {
-    document = run_trials(options, scene, world);
+    document = run_trials(options, scene, world, previous.second);
   } catch (const std::exception& e) {
     if (world.size() == 1) throw;
     std::fprintf(stderr, "hardpack enumerate (rank %d): %s\n", world.rank(), e.what());
     world.abort(1);
   }
   if (world.rank() != 0) return 0;  // rank 0 writes the merged result
+  if (!options.resume_path.empty()) {
+    const nlohmann::json shard = document.value("shard", nlohmann::json());
+    const bool interrupted = document["interrupted"].get<bool>();
+    document = merge_enumerations({previous.first, document}, {options.resume_path, "this run"});
+    if (!shard.is_null()) document["shard"] = shard;
+    document["interrupted"] = interrupted;
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   document["provenance"] = provenance("enumerate", wall, cpu_seconds() - cpu_start);
   document["provenance"]["threads"] = options.threads;

@@ -26,8 +26,10 @@ commands:
                        make a jammed packing (Lubachevsky–Stillinger or Monte Carlo growth); metrics carry
                        the jamming certificate (by default up to N = 2000)
   enumerate SCENE.json --trials K [-o RESULT.json] [--csv FILE] [--threads T] [--shard i/n] [--tolerance X] [--plots DIR]
+            [--resume RESULT.json]
                        distinct mechanically stable packings of a small system (3 to 64 particles);
                        under mpirun -np P the ranks share the trials and rank 0 writes the result;
+                       --resume: run only the trials that RESULT.json (say, an interrupted run's) lacks;
                        --plots: frequency against rank, q2 against phi (PNG, needs python3-matplotlib)
   merge SHARD.json ... -o RESULT.json [--csv FILE] [--plots DIR]
                        combine the shard results of one enumeration
@@ -62,6 +64,10 @@ commands:
   bench certify [--quick] [--packing FILE ...]
                        the jamming certificate's cost, linear algebra first against the linear programs alone
   help                 this text
+
+SIGINT or SIGTERM: generate writes the packing so far marked "interrupted" (and an LS checkpoint for
+--resume), enumerate the finished trials marked "interrupted" (continue with --resume); analyze and
+certify write nothing. Exit status 130; a second signal stops at once, writing nothing.
 )";
 
 }  // namespace
