@@ -2,8 +2,9 @@
 // the phase: the command exits with status 130 within seconds and writes what is valid, marked
 // interrupted: generate the packing so far (no overlaps, by brute force) in the compression's
 // linear-programming finish (stopped inside a CLP solve), in MC growth, and the finished packing
-// without a certificate when the certificate is interrupted; enumerate, on two threads, the finished
-// trials, equal to the same trials of an uninterrupted run; certify and analyze nothing at all.
+// without a certificate (written before it) when the certificate is interrupted; enumerate, on two
+// threads, the finished trials, equal to the same trials of an uninterrupted run; certify and
+// analyze nothing at all.
 #include <doctest/doctest.h>
 
 #include "support/brute_force_overlap.hpp"
@@ -130,8 +131,7 @@ TEST_CASE("SIGINT in the certificate: the finished packing without a certificate
     CAPTURE(errors);
     CHECK(exit.status == 130);
     CHECK(exit.seconds < prompt_seconds);
-    CHECK(errors.find("interrupted during") != std::string::npos);
-    CHECK(errors.find("nothing written") != std::string::npos);
+    CHECK(errors.find("hardpack " + args[0] + ": interrupted; nothing written") != std::string::npos);
     CHECK_FALSE(fs::exists(written));
     MESSAGE(args[0] << ": exit " << exit.status << " " << exit.seconds << " s after the signal");
   }

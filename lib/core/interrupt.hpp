@@ -1,10 +1,11 @@
 #pragma once
 // The process's interrupt: one flag, set by SIGINT and SIGTERM once install_interrupt_handlers() has
 // run, and polled by every long loop (the compression at its checkpoint windows, every CLP iteration,
-// MC iterations, enumeration trials, the certificate's pieces, the analysis' sections). A loop that
-// sees it stops where what it has is still valid; the command then writes that, marked interrupted,
-// and exits with status 130. A second signal ends the process at once (status 130, nothing written),
-// for the stretches that cannot poll (a CHOLMOD factorisation, a CGAL tessellation).
+// MC iterations, enumeration trials, the certificate's pieces). A loop that sees it stops where what
+// it has is still valid; the command then writes that, marked interrupted, and exits with status 130.
+// Phases with nothing to write, or whose output is already on disk, end the process at the signal
+// instead (exit_at_once_on_interrupt): a CHOLMOD factorisation (20 s at N = 1e4) or a CGAL
+// tessellation cannot poll. A second signal always ends the process at once (status 130).
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +13,11 @@ namespace hardpack {
 
 // SIGINT and SIGTERM set the flag from now on (idempotent).
 void install_interrupt_handlers();
+
+// From now on a signal writes `message` (one line) to stderr and ends the process with status 130, at
+// once if the flag is set already. defer_interrupts() returns to setting the flag.
+void exit_at_once_on_interrupt(const std::string& message);
+void defer_interrupts();
 
 bool interrupt_requested();
 // What the handlers do; a library caller (or a test) may request an interrupt itself.

@@ -206,9 +206,6 @@ int analyze(const Arguments& args) {
   if (const auto text = overlap_warning(packing, tolerance, overlaps)) warn(*text);
   const ContactNetwork network = compute_contact_network(packing, {.gap_tolerance = tolerance});
   timings["contact_network"] = seconds_since(clock);
-  // An interrupt is seen after each piece (and within the certificate's programs): the analysis is
-  // written whole or not at all.
-  throw_if_interrupted("the contact network");
   // One tessellation for every section that reads it; its tetrahedra only for the triclinic cells.
   RadicalVoronoi tessellator({.tetrahedra = packing.dimension == 3 && selected(options, "triclinic")});
   const VoronoiResult* voronoi = nullptr;
@@ -221,7 +218,6 @@ int analyze(const Arguments& args) {
       tessellation_failure = std::string("the radical tessellation failed: ") + e.what();
     }
     timings["tessellation"] = seconds_since(clock);
-    throw_if_interrupted("the radical tessellation");
   }
 
   json analysis = {{"format", "hardpack-analysis"},
@@ -262,13 +258,13 @@ int analyze(const Arguments& args) {
       skip(section.name, e.what());
     }
     timings[section.name] = seconds_since(clock);
-    throw_if_interrupted(section.name);
   }
   analysis["skipped"] = skipped;
   analysis["warnings"] = warnings;
   analysis["timings_seconds"] = timings;
   analysis["provenance"] = provenance("analyze", seconds_since(wall_start), cpu_seconds() - cpu_start);
 
+  defer_interrupts();  // the outputs are written whole
   if (options.output_path.empty()) std::cout << analysis.dump(2) << '\n';
   else save_json(options.output_path, analysis);
   if (!options.csv_dir.empty()) write_csv_tables(options.csv_dir, tables);

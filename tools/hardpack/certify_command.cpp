@@ -11,6 +11,7 @@
 #include "analysis/packing_metrics.hpp"
 #include "certify/jamming_certificate.hpp"
 #include "commands.hpp"
+#include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
@@ -86,6 +87,7 @@ int certify(const Arguments& args) {
   output["provenance"] = provenance(
       "certify", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(),
       cpu_seconds() - cpu_start);
+  defer_interrupts();  // the outputs are written whole
   if (options.output_path.empty()) {
     std::printf("%s\n", output.dump(1).c_str());
   } else {

@@ -52,68 +52,58 @@ struct RunClock {
   double wall() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); }
 };
 
-// What write_packing wrote: the contact network for the summary line, and the phase an interrupt
-// stopped (empty: none).
-struct WrittenPacking {
-  ContactNetwork network;
-  std::string interrupted_during;
-};
-
-// The packing document (packing, scene as run, metrics, contacts, provenance), written atomically.
-// `interrupted_during` names the phase of the run an interrupt stopped (empty: the run finished);
-// an interrupt during the certificate leaves the finished packing without one. `timings` go to the
-// provenance.
-WrittenPacking write_packing(const GenerateOptions& options, const Scene& scene, const Packing& packing,
-                             double contact_tolerance, const nlohmann::json& run_metrics, std::string interrupted_during,
-                             const RunClock& clock, const nlohmann::json& timings = nlohmann::json::object()) {
+// The packing document (packing, scene as run, metrics, contacts, provenance), written atomically;
+// returns the contact network for the summary line. `interrupted_during` names the phase of the run
+// an interrupt stopped (empty: the run finished). `timings` go to the provenance.
+// The certificate's factorisations cannot poll the interrupt (20 s at N = 1e4), so the finished
+// packing is written first, marked as interrupted in the certificate, and a signal during the
+// certificate ends the process at once: the file on disk then says what it holds, even after a kill.
+ContactNetwork write_packing(const GenerateOptions& options, const Scene& scene, const Packing& packing,
+                             double contact_tolerance, const nlohmann::json& run_metrics,
+                             const std::string& interrupted_during, const RunClock& clock,
+                             const nlohmann::json& timings = nlohmann::json::object()) {
   PackingReport report = report_packing(packing, contact_tolerance);
   nlohmann::json document = packing_to_json(packing);
   document["scene"] = scene_to_json(scene);
   report.metrics.update(run_metrics);
-  const bool jammed_run =
-      interrupted_during.empty() && !(scene.protocol == Scene::ProtocolKind::ls && scene.ls.growth_rate == 0);
-  const bool asked = options.certify == GenerateOptions::Certify::always;
-  const bool certify = asked || (options.certify == GenerateOptions::Certify::by_size && jammed_run &&
-                                 packing.size() <= certify_by_linear_algebra_up_to);
   nlohmann::json certify_seconds;
-  if (certify) {
-    if (!options.quiet) std::fprintf(stderr, "jamming certificate of %zu particles\n", packing.size());
-    JammingCertificateOptions certificate_options;
-    certificate_options.contact_tolerance = contact_tolerance;
-    certificate_options.linear_programs = asked || packing.size() <= certify_by_default_up_to;
-    try {
-      nlohmann::json certificate = certificate_to_json(certify_jamming(packing, certificate_options));
-      // Metrics are a function of the packing (a resumed run must repeat them); timings go to provenance.
-      certify_seconds = certificate["seconds"];
-      certificate.erase("seconds");
-      report.metrics["jamming_certificate"] = certificate;
-    } catch (const Interrupted&) {
-      interrupted_during = "jamming_certificate";
-    }
+  const auto save = [&](const std::string& phase) {
+    document["metrics"] = report.metrics;
+    document["contacts"] = report.contacts;
+    document["interrupted"] = !phase.empty();
+    if (phase.empty()) document.erase("interrupted_during");
+    else document["interrupted_during"] = phase;
+    document["provenance"] = provenance("generate", clock.wall(), cpu_seconds() - clock.cpu_start);
+    document["provenance"].update(timings);
+    if (!certify_seconds.is_null()) document["provenance"]["certify_seconds"] = certify_seconds;
+    save_json(options.output_path, document);
+  };
+  const bool jammed_run = !(scene.protocol == Scene::ProtocolKind::ls && scene.ls.growth_rate == 0);
+  const bool asked = options.certify == GenerateOptions::Certify::always;
+  const bool certify = interrupted_during.empty() &&
+                       (asked || (options.certify == GenerateOptions::Certify::by_size && jammed_run &&
+                                  packing.size() <= certify_by_linear_algebra_up_to));
+  if (!certify) {
+    save(interrupted_during);
+    return std::move(report.network);
   }
-  document["metrics"] = report.metrics;
-  document["contacts"] = report.contacts;
-  document["interrupted"] = !interrupted_during.empty();
-  if (!interrupted_during.empty()) document["interrupted_during"] = interrupted_during;
-  document["provenance"] = provenance("generate", clock.wall(), cpu_seconds() - clock.cpu_start);
-  document["provenance"].update(timings);
-  if (!certify_seconds.is_null()) document["provenance"]["certify_seconds"] = certify_seconds;
-  save_json(options.output_path, document);
-  return {std::move(report.network), std::move(interrupted_during)};
+  save("jamming_certificate");
+  exit_at_once_on_interrupt("hardpack generate: interrupted during the jamming certificate; " + options.output_path +
+                            " holds the finished packing without one (hardpack certify " + options.output_path +
+                            " gives it)");
+  if (!options.quiet) std::fprintf(stderr, "jamming certificate of %zu particles\n", packing.size());
+  JammingCertificateOptions certificate_options;
+  certificate_options.contact_tolerance = contact_tolerance;
+  certificate_options.linear_programs = asked || packing.size() <= certify_by_default_up_to;
+  nlohmann::json certificate = certificate_to_json(certify_jamming(packing, certificate_options));
+  defer_interrupts();  // the document is written whole
+  // Metrics are a function of the packing (a resumed run must repeat them); timings go to provenance.
+  certify_seconds = certificate["seconds"];
+  certificate.erase("seconds");
+  report.metrics["jamming_certificate"] = certificate;
+  save("");
+  return std::move(report.network);
 }
-
-// The message of a run that an interrupt stopped in a phase with nothing to resume.
-int report_interrupted(const GenerateOptions& options, const std::string& phase) {
-  if (phase == "jamming_certificate")
-    std::fprintf(stderr, "hardpack generate: interrupted during the jamming certificate; wrote the finished packing %s "
-                         "without one (hardpack certify %s gives it)\n",
-                 options.output_path.c_str(), options.output_path.c_str());
-  else
-    std::fprintf(stderr, "hardpack generate: interrupted during %s; wrote the packing so far to %s\n", phase.c_str(),
-                 options.output_path.c_str());
-  return 130;
-}
-
 
 int generate_mc(const Scene& scene, const GenerateOptions& options) {
   const RunClock clock;
@@ -127,12 +117,16 @@ int generate_mc(const Scene& scene, const GenerateOptions& options) {
     line.show(text);
   });
   line.done();
-  const auto [network, interrupted_during] = write_packing(
+  const ContactNetwork network = write_packing(
       options, scene, result.packing, result.contact_tolerance,
       {{"iterations", result.iterations}, {"last_relative_growth", result.last_relative_growth}, {"acceptance", result.acceptance},
        {"jamming_finish", jamming_finish_name(scene.mc.finish)}},
       result.interrupted ? "mc_growth" : "", clock);
-  if (!interrupted_during.empty()) return report_interrupted(options, interrupted_during);
+  if (result.interrupted) {
+    std::fprintf(stderr, "hardpack generate: interrupted during mc_growth; wrote the packing so far to %s\n",
+                 options.output_path.c_str());
+    return 130;
+  }
   if (!options.quiet)
     std::fprintf(stderr, "phi %.6f  iterations %llu  Z_backbone %.4f  rattlers %zu  %.2f s\n", result.packing.packing_fraction(),
                  static_cast<unsigned long long>(result.iterations), network.backbone_coordination, network.rattlers,
@@ -200,9 +194,8 @@ int generate(const Arguments& args) {
     run_metrics["collision_rate_per_particle"] = result.collision_rate;
   }
   // The stage is the phase: "start", "compress", "linear_programming", "equilibrate" or "measure".
-  const auto [network, interrupted_during] = write_packing(options, scene, result.packing, result.contact_tolerance,
-                                                           run_metrics, result.interrupted ? result.checkpoint.stage : "",
-                                                           clock, timings);
+  const ContactNetwork network = write_packing(options, scene, result.packing, result.contact_tolerance, run_metrics,
+                                               result.interrupted ? result.checkpoint.stage : "", clock, timings);
   if (result.interrupted) {
     save_json(checkpoint_path(options.output_path),
               {{"format", "hardpack-checkpoint"}, {"version", 1}, {"scene", scene_to_json(scene)},
@@ -212,7 +205,6 @@ int generate(const Arguments& args) {
                  result.checkpoint.stage == "linear_programming" ? ", which repeats the finish's programs" : "");
     return 130;
   }
-  if (!interrupted_during.empty()) return report_interrupted(options, interrupted_during);
   if (!options.quiet)
     std::fprintf(stderr, "phi %.6f  p %.3e  Z_backbone %.4f  rattlers %zu  contacts %zu/%zu required  %.2f s\n",
                  result.packing_fraction, result.reduced_pressure, network.backbone_coordination, network.rattlers,

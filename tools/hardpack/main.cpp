@@ -79,10 +79,13 @@ int main(int argc, char** argv) {
   }
   const std::string command = argv[1];
   const hardpack::cli::Arguments args(argv + 2, argv + argc);
-  // The commands that poll the interrupt (and write what they have); the others keep the default
-  // action: killed at once, their outputs untouched (every write is atomic).
-  for (const char* polling : {"generate", "enumerate", "analyze", "certify"})
-    if (command == polling) hardpack::install_interrupt_handlers();
+  // generate and enumerate poll the interrupt and write what they have; analyze and certify have
+  // nothing to write until they end, so a signal ends them at once. The other commands keep the
+  // default action (killed at once; every write is atomic).
+  for (const char* handled : {"generate", "enumerate", "analyze", "certify"})
+    if (command == handled) hardpack::install_interrupt_handlers();
+  if (command == "analyze" || command == "certify")
+    hardpack::exit_at_once_on_interrupt("hardpack " + command + ": interrupted; nothing written");
   try {
     if (command == "generate") return hardpack::cli::generate(args);
     if (command == "bench") return hardpack::cli::bench(args);
@@ -94,9 +97,6 @@ int main(int argc, char** argv) {
     if (command == "certify") return hardpack::cli::certify(args);
     std::fprintf(stderr, "hardpack: unknown command '%s'\n%s", command.c_str(), usage);
     return 2;
-  } catch (const hardpack::Interrupted& e) {
-    std::fprintf(stderr, "hardpack %s: %s; nothing written\n", command.c_str(), e.what());
-    return 130;
   } catch (const hardpack::ValidationError& e) {
     std::fprintf(stderr, "hardpack %s: %s\n", command.c_str(), e.what());
     return 2;
