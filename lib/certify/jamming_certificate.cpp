@@ -108,8 +108,9 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   c.options = options;
   c.network = compute_contact_network(packing, {options.contact_tolerance});
   c.network_seconds = seconds_since(start);
-  // Between the pieces, besides within the programs and the floppy motions' iterations; a
-  // factorisation runs to its end (~1 s at N = 1e4).
+  // An interrupt stops the programs (sparse_lp.hpp), whose status must then not become a verdict:
+  // Interrupted is thrown after each solve, each floppy-motion iteration and between the pieces. A
+  // factorisation runs to its end (22 s at N = 1e4 on a shared machine).
   const auto poll = [] { throw_if_interrupted("the jamming certificate"); };
   poll();
   std::vector<std::uint8_t> backbone(packing.size());
