@@ -58,8 +58,11 @@ LsCheckpoint checkpoint_from_json(const json& document, const Scene& scene) {
   LsCheckpoint checkpoint;
   const bool nve = scene.ls.growth_rate == 0;
   const json& stage = state.required("stage");
-  const std::vector<std::string> stages =
+  // "linear_programming": the finish was interrupted; the state is the compression's end, from which
+  // the finish's programs run again.
+  std::vector<std::string> stages =
       nve ? std::vector<std::string>{"start", "equilibrate", "measure"} : std::vector<std::string>{"start", "compress"};
+  if (!nve && scene.ls.finish == JammingFinish::linear_programming) stages.push_back("linear_programming");
   if (!stage.is_string() || std::ranges::find(stages, stage.get<std::string>()) == stages.end())
     fail(state.path_of("stage"),
          "must be one of " + join(stages, [](const std::string& name) { return json(name).dump(); }) +
@@ -95,9 +98,10 @@ LsCheckpoint checkpoint_from_json(const json& document, const Scene& scene) {
     fail(state.path_of("stage_collisions"), "must be <= state.collisions (" + std::to_string(checkpoint.collisions) + ")",
          state.required("stage_collisions"));
   checkpoint.windows = counter("windows", 0);
-  if (checkpoint.windows % ls_windows_per_checkpoint != 0)
+  if (checkpoint.stage != "linear_programming" && checkpoint.windows % ls_windows_per_checkpoint != 0)
     fail(state.path_of("windows"),
-         "must be a multiple of " + std::to_string(ls_windows_per_checkpoint) + " (checkpoints are written there only)",
+         "must be a multiple of " + std::to_string(ls_windows_per_checkpoint) +
+             " (compression checkpoints are written there only)",
          state.required("windows"));
 
   check_no_overlap(scene, box, checkpoint);

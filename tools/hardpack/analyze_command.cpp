@@ -14,6 +14,7 @@
 #include "certify/jamming_certificate.hpp"
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "core/interrupt.hpp"
 #include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
@@ -298,6 +299,7 @@ int analyze(const Arguments& args) {
   analysis["timings_seconds"] = timings;
   analysis["provenance"] = provenance("analyze", seconds_since(wall_start), cpu_seconds() - cpu_start);
 
+  defer_interrupts();  // the outputs are written whole
   if (options.output_path.empty()) std::cout << analysis.dump(2) << '\n';
   else save_json(options.output_path, analysis);
   if (!options.csv_dir.empty()) write_csv_tables(options.csv_dir, tables);

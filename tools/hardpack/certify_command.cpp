@@ -11,6 +11,7 @@
 #include "certify/jamming_certificate.hpp"
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
 #include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
@@ -85,6 +86,7 @@ int certify(const Arguments& args) {
   output["provenance"] = provenance(
       "certify", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(),
       cpu_seconds() - cpu_start);
+  defer_interrupts();  // the outputs are written whole
   if (options.output_path.empty()) {
     std::printf("%s\n", output.dump(1).c_str());
   } else {

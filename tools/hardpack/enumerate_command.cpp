@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <optional>
+#include <set>
 
 #include "command_line.hpp"
 #include "commands.hpp"
@@ -21,7 +22,7 @@ namespace hardpack::cli {
 namespace {
 
 struct EnumerateOptions {
-  std::string scene_path, output_path, csv_path, plots_path;
+  std::string scene_path, output_path, csv_path, plots_path, resume_path;
   std::uint64_t trials = 0;
   unsigned threads = 1;
   std::uint64_t shard_index = 0, shard_count = 1;
@@ -62,19 +63,40 @@ EnumerateOptions parse(const Arguments& args) {
                .default_shown = shown(default_enumeration_tolerance(ls_scene)) + " for LS, " +
                                 shown(default_enumeration_tolerance(mc_scene)) + " for MC",
                .set = [&](const std::string& v) { o.tolerance = number_value(v, {0, 1, true, true}); }});
+  line.option({.name = "--resume", .value = "RESULT.json",
+               .help = "run only the trials that RESULT.json (an interrupted run's, or a shard's) lacks: same scene, K and tolerance",
+               .set = store(o.resume_path)});
   line.option({.name = "--quiet", .alias = "-q", .help = "no progress line or summary", .set = set_to(o.quiet, true)});
   line.parse(args);
   return o;
 }
 
-// Runs this process's share of the trials (its shard, or its rank's under mpirun) and returns its
-// enumeration document; under mpirun rank 0 returns the documents of all ranks merged.
-nlohmann::json run_trials(const EnumerateOptions& options, const Scene& scene, const MpiWorld& world) {
+double tolerance_of(const EnumerateOptions& options, const Scene& scene) {
+  return options.tolerance.value_or(default_enumeration_tolerance(scene));
+}
+
+// The result that --resume continues, checked against this run up front (scene, K and tolerance, as
+// merge checks them), and the trials it holds.
+std::pair<nlohmann::json, std::set<std::uint64_t>> resumed_result(const EnumerateOptions& options, const Scene& scene) {
+  nlohmann::json previous = load_json(options.resume_path);
+  merge_enumerations({previous, enumeration_document({scene, options.trials, tolerance_of(options, scene), {}})},
+                     {options.resume_path, "this run (" + options.scene_path + ")"});
+  std::set<std::uint64_t> done;
+  for (const nlohmann::json& t : previous.at("trial_invariants")) done.insert(t.at("trial").get<std::uint64_t>());
+  return {std::move(previous), std::move(done)};
+}
+
+// Runs this process's share of the trials (its shard, or its rank's under mpirun) but those in
+// `done`, and returns its enumeration document; under mpirun rank 0 returns the documents of all
+// ranks merged.
+nlohmann::json run_trials(const EnumerateOptions& options, const Scene& scene, const MpiWorld& world,
+                          const std::set<std::uint64_t>& done) {
   const bool ranks = world.size() > 1;
   const std::uint64_t shard_index = ranks ? static_cast<std::uint64_t>(world.rank()) : options.shard_index;
   const std::uint64_t shard_count = ranks ? static_cast<std::uint64_t>(world.size()) : options.shard_count;
   std::vector<std::uint64_t> indices;
-  for (std::uint64_t k = shard_index; k < options.trials; k += shard_count) indices.push_back(k);
+  for (std::uint64_t k = shard_index; k < options.trials; k += shard_count)
+    if (!done.contains(k)) indices.push_back(k);
   ProgressLine line(options.quiet || world.rank() != 0);
   const std::vector<EnumerationTrial> trials =
       run_enumeration_trials(scene, indices, options.threads, [&](std::size_t done) {
@@ -82,21 +104,27 @@ nlohmann::json run_trials(const EnumerateOptions& options, const Scene& scene, c
       });
   line.done();
 
-  EnumerationRun run{scene, options.trials, options.tolerance.value_or(default_enumeration_tolerance(scene)), {}};
+  EnumerationRun run{scene, options.trials, tolerance_of(options, scene), {}};
   for (const EnumerationTrial& t : trials) run.records.push_back({t.index, t.invariants, trial_packing_document(t)});
   nlohmann::json document = enumeration_document(run);
   if (shard_count > 1) document["shard"] = {{"index", shard_index}, {"count", shard_count}};
+  // Interrupted: the finished trials only, listed by index in trial_invariants.
+  document["interrupted"] = trials.size() < indices.size();
   if (!ranks) return document;
   const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(document);
   const std::vector<std::string> parts = world.gather(std::string(bytes.begin(), bytes.end()));
   if (world.rank() != 0) return nullptr;
   std::vector<nlohmann::json> documents;
   std::vector<std::string> names;
+  bool interrupted = false;
   for (const std::string& part : parts) {
     documents.push_back(nlohmann::json::from_cbor(part));
+    interrupted = interrupted || documents.back().value("interrupted", false);
     names.push_back("rank " + std::to_string(names.size()));
   }
-  return merge_enumerations(documents, names);
+  nlohmann::json merged = merge_enumerations(documents, names);
+  merged["interrupted"] = interrupted;
+  return merged;
 }
 
 }  // namespace
@@ -119,16 +147,25 @@ int enumerate(const Arguments& args) {
     throw ValidationError("--shard: not under mpirun, whose ranks are the shards");
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();
+  std::pair<nlohmann::json, std::set<std::uint64_t>> previous;
+  if (!options.resume_path.empty()) previous = resumed_result(options, scene);
 
   nlohmann::json document;
   try {
-    document = run_trials(options, scene, world);
+    document = run_trials(options, scene, world, previous.second);
   } catch (const std::exception& e) {
     if (world.size() == 1) throw;
     std::fprintf(stderr, "hardpack enumerate (rank %d): %s\n", world.rank(), e.what());
     world.abort(1);
   }
   if (world.rank() != 0) return 0;  // rank 0 writes the merged result
+  if (!options.resume_path.empty()) {
+    const nlohmann::json shard = document.value("shard", nlohmann::json());
+    const bool interrupted = document["interrupted"].get<bool>();
+    document = merge_enumerations({previous.first, document}, {options.resume_path, "this run"});
+    if (!shard.is_null()) document["shard"] = shard;
+    document["interrupted"] = interrupted;
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   document["provenance"] = provenance("enumerate", wall, cpu_seconds() - cpu_start);
   document["provenance"]["threads"] = options.threads;
@@ -138,6 +175,12 @@ int enumerate(const Arguments& args) {
   if (!options.csv_path.empty()) write_file_atomically(options.csv_path, enumeration_csv(document));
   if (!options.plots_path.empty()) write_enumeration_plots(document, options.plots_path);
   if (options.output_path.empty() && options.csv_path.empty()) std::fputs(enumeration_csv(document).c_str(), stdout);
+  if (document["interrupted"].get<bool>()) {
+    std::fprintf(stderr, "hardpack enumerate: interrupted; wrote the %zu finished trials of %llu%s%s\n",
+                 document["assignments"].size(), static_cast<unsigned long long>(options.trials),
+                 options.output_path.empty() ? "" : " to ", options.output_path.c_str());
+    return 130;
+  }
   const nlohmann::json& separation = document["separation"];
   const double spread = separation["within_class"].get<double>(), tolerance = separation["tolerance"].get<double>();
   const nlohmann::json& gap = separation["between_classes"];

@@ -1,7 +1,5 @@
 // hardpack generate: a scene in, a jammed packing out.
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -11,6 +9,7 @@
 #include "certify/jamming_certificate.hpp"
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "core/interrupt.hpp"
 #include "core/memory_limit.hpp"
 #include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
@@ -25,13 +24,9 @@ namespace hardpack::cli {
 
 namespace {
 
-std::atomic<bool> interrupted{false};
-
 // Peak resident memory of a run, per particle: N = 1e6 (3D, LS) peaked at 1.17 GB while writing its
 // packing file, the running engine took 290-390 MB.
 constexpr double peak_bytes_per_particle = 1200;
-
-extern "C" void on_interrupt(int) { interrupted.store(true); }
 
 struct GenerateOptions {
   std::string scene_path, output_path, resume_path;
@@ -73,40 +68,58 @@ struct RunClock {
   double wall() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); }
 };
 
-// The packing document (packing, scene as run, metrics, contacts, provenance), written atomically.
-// Returns the contact network for the summary line. `timings` go to the provenance.
+// The packing document (packing, scene as run, metrics, contacts, provenance), written atomically;
+// returns the contact network for the summary line. `interrupted_during` names the phase of the run
+// an interrupt stopped (empty: the run finished). `timings` go to the provenance.
+// The certificate's factorisations cannot poll the interrupt (20 s at N = 1e4), so the finished
+// packing is written first, marked as interrupted in the certificate, and a signal during the
+// certificate ends the process at once: the file on disk then says what it holds, even after a kill.
 ContactNetwork write_packing(const GenerateOptions& options, const Scene& scene, const Packing& packing,
-                             double contact_tolerance, const nlohmann::json& run_metrics, bool was_interrupted,
-                             const RunClock& clock, const nlohmann::json& timings = nlohmann::json::object()) {
+                             double contact_tolerance, const nlohmann::json& run_metrics,
+                             const std::string& interrupted_during, const RunClock& clock,
+                             const nlohmann::json& timings = nlohmann::json::object()) {
   PackingReport report = report_packing(packing, contact_tolerance);
   nlohmann::json document = packing_to_json(packing);
   document["scene"] = scene_to_json(scene);
   report.metrics.update(run_metrics);
-  const bool jammed_run = !was_interrupted && !(scene.protocol == Scene::ProtocolKind::ls && scene.ls.growth_rate == 0);
-  const bool asked = options.certify == GenerateOptions::Certify::always;
-  const bool certify = asked || (options.certify == GenerateOptions::Certify::by_size && jammed_run &&
-                                 packing.size() <= certify_by_linear_algebra_up_to);
   nlohmann::json certify_seconds;
-  if (certify) {
-    JammingCertificateOptions certificate_options;
-    certificate_options.contact_tolerance = contact_tolerance;
-    certificate_options.linear_programs = asked || packing.size() <= certify_by_default_up_to;
-    nlohmann::json certificate = certificate_to_json(certify_jamming(packing, certificate_options));
-    // Metrics are a function of the packing (a resumed run must repeat them); timings go to provenance.
-    certify_seconds = certificate["seconds"];
-    certificate.erase("seconds");
-    report.metrics["jamming_certificate"] = certificate;
+  const auto save = [&](const std::string& phase) {
+    document["metrics"] = report.metrics;
+    document["contacts"] = report.contacts;
+    document["interrupted"] = !phase.empty();
+    if (phase.empty()) document.erase("interrupted_during");
+    else document["interrupted_during"] = phase;
+    document["provenance"] = provenance("generate", clock.wall(), cpu_seconds() - clock.cpu_start);
+    document["provenance"].update(timings);
+    if (!certify_seconds.is_null()) document["provenance"]["certify_seconds"] = certify_seconds;
+    save_json(options.output_path, document);
+  };
+  const bool jammed_run = !(scene.protocol == Scene::ProtocolKind::ls && scene.ls.growth_rate == 0);
+  const bool asked = options.certify == GenerateOptions::Certify::always;
+  const bool certify = interrupted_during.empty() &&
+                       (asked || (options.certify == GenerateOptions::Certify::by_size && jammed_run &&
+                                  packing.size() <= certify_by_linear_algebra_up_to));
+  if (!certify) {
+    save(interrupted_during);
+    return std::move(report.network);
   }
-  document["metrics"] = report.metrics;
-  document["contacts"] = report.contacts;
-  document["interrupted"] = was_interrupted;
-  document["provenance"] = provenance("generate", clock.wall(), cpu_seconds() - clock.cpu_start);
-  document["provenance"].update(timings);
-  if (!certify_seconds.is_null()) document["provenance"]["certify_seconds"] = certify_seconds;
-  save_json(options.output_path, document);
+  save("jamming_certificate");
+  exit_at_once_on_interrupt("hardpack generate: interrupted during the jamming certificate; " + options.output_path +
+                            " holds the finished packing without one (hardpack certify " + options.output_path +
+                            " gives it)");
+  if (!options.quiet) std::fprintf(stderr, "jamming certificate of %zu particles\n", packing.size());
+  JammingCertificateOptions certificate_options;
+  certificate_options.contact_tolerance = contact_tolerance;
+  certificate_options.linear_programs = asked || packing.size() <= certify_by_default_up_to;
+  nlohmann::json certificate = certificate_to_json(certify_jamming(packing, certificate_options));
+  defer_interrupts();  // the document is written whole
+  // Metrics are a function of the packing (a resumed run must repeat them); timings go to provenance.
+  certify_seconds = certificate["seconds"];
+  certificate.erase("seconds");
+  report.metrics["jamming_certificate"] = certificate;
+  save("");
   return std::move(report.network);
 }
-
 
 int generate_mc(const Scene& scene, const GenerateOptions& options) {
   const RunClock clock;
@@ -124,7 +137,12 @@ int generate_mc(const Scene& scene, const GenerateOptions& options) {
       options, scene, result.packing, result.contact_tolerance,
       {{"iterations", result.iterations}, {"last_relative_growth", result.last_relative_growth}, {"acceptance", result.acceptance},
        {"jamming_finish", jamming_finish_name(scene.mc.finish)}},
-      false, clock);
+      result.interrupted ? "mc_growth" : "", clock);
+  if (result.interrupted) {
+    std::fprintf(stderr, "hardpack generate: interrupted during mc_growth; wrote the packing so far to %s\n",
+                 options.output_path.c_str());
+    return 130;
+  }
   if (!options.quiet)
     std::fprintf(stderr, "phi %.6f  iterations %llu  %s  rattlers %zu  %.2f s\n", result.packing.packing_fraction(),
                  static_cast<unsigned long long>(result.iterations), backbone_coordination_text(network, "Z_backbone").c_str(),
@@ -180,7 +198,6 @@ int generate(const Arguments& args) {
   std::uint64_t last_collisions = resume ? resume->collisions : 0;
   auto last_time = clock.wall_start;
   LsControl control;
-  control.interrupt = &interrupted;
   if (resume) control.resume = &*resume;
   control.progress = [&](const LsProgress& p) {
     // The finish's programs report once, before they start: show that line whenever it comes.
@@ -196,18 +213,14 @@ int generate(const Arguments& args) {
                   static_cast<double>(p.collisions), rate);
     line.show(text);
   };
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
   const LsResult result = run_ls(scene, control);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   line.done();
 
   nlohmann::json run_metrics = {{"reduced_pressure", result.reduced_pressure}, {"collisions", result.collisions},
                                  {"events", result.events}, {"simulated_time", result.time},
                                  {"stop_reason", result.stop_reason}, {"jamming_finish", result.finish}};
   nlohmann::json timings = nlohmann::json::object();
-  if (result.finish_programs > 0) {
+  if (result.finish_programs > 0 || result.checkpoint.stage == "linear_programming") {
     run_metrics["linear_programming_finish"] = {{"programs", result.finish_programs},
                                                 {"radius_growth", result.finish_growth},
                                                 {"converged", result.finish_converged}};
@@ -217,14 +230,16 @@ int generate(const Arguments& args) {
     run_metrics["measured_time"] = result.measured_time;
     run_metrics["collision_rate_per_particle"] = result.collision_rate;
   }
+  // The stage is the phase: "start", "compress", "linear_programming", "equilibrate" or "measure".
   const ContactNetwork network = write_packing(options, scene, result.packing, result.contact_tolerance, run_metrics,
-                                               result.interrupted, clock, timings);
+                                               result.interrupted ? result.checkpoint.stage : "", clock, timings);
   if (result.interrupted) {
     save_json(checkpoint_path(options.output_path),
               {{"format", "hardpack-checkpoint"}, {"version", 1}, {"scene", scene_to_json(scene)},
                {"state", checkpoint_to_json(result.checkpoint)}});
-    std::fprintf(stderr, "hardpack generate: interrupted; wrote %s and checkpoint %s (continue with --resume)\n",
-                 options.output_path.c_str(), checkpoint_path(options.output_path).c_str());
+    std::fprintf(stderr, "hardpack generate: interrupted during %s; wrote %s and checkpoint %s (continue with --resume%s)\n",
+                 result.checkpoint.stage.c_str(), options.output_path.c_str(), checkpoint_path(options.output_path).c_str(),
+                 result.checkpoint.stage == "linear_programming" ? ", which repeats the finish's programs" : "");
     return 130;
   }
   if (!options.quiet)

@@ -8,6 +8,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "core/interrupt.hpp"
 #include "interop/text_lines.hpp"
 #include "scene/scene.hpp"
 
@@ -56,7 +57,10 @@ std::string overview() {
   return "usage: hardpack COMMAND [ARGS]\n\ncommands:\n" + command_list("") +
          hardpack::cli::help_line("help [COMMAND]", "this list, or the command's help") +
          hardpack::cli::help_line("--version", "the version and git revision") + "\n"
-         "hardpack COMMAND --help: the command's arguments and options, with their defaults.\n";
+         "hardpack COMMAND --help: the command's arguments and options, with their defaults.\n\n"
+         "SIGINT or SIGTERM: generate writes the packing so far marked \"interrupted\" (and an LS checkpoint for\n"
+         "--resume), enumerate the finished trials marked \"interrupted\" (continue with --resume); analyze and\n"
+         "certify write nothing. Exit status 130; a second signal stops at once, writing nothing.\n";
 }
 
 // The command that the first `length` words name ("generate", or "bench" "engine"); null if none.
@@ -109,6 +113,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const hardpack::cli::Arguments args(words.begin() + static_cast<std::ptrdiff_t>(length), words.end());
+  // generate and enumerate poll the interrupt and write what they have; analyze and certify have
+  // nothing to write until they end, so a signal ends them at once. The other commands keep the
+  // default action (killed at once; every write is atomic).
+  const std::string name = command->name;
+  for (const char* handled : {"generate", "enumerate", "analyze", "certify"})
+    if (name == handled) hardpack::install_interrupt_handlers();
+  if (name == "analyze" || name == "certify")
+    hardpack::exit_at_once_on_interrupt("hardpack " + name + ": interrupted; nothing written");
   try {
     return command->run(args);
   } catch (const hardpack::cli::HelpShown&) {
