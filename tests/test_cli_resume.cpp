@@ -17,6 +17,7 @@
 #include "io/packing_json.hpp"
 #include "ls/ls_protocol.hpp"
 #include "scene/scene.hpp"
+#include "core/interrupt.hpp"
 #include "support/brute_force_overlap.hpp"
 #include "support/cli_process.hpp"
 #include "support/temporary_directory.hpp"
@@ -31,14 +32,13 @@ namespace {
 // format that generate writes.
 json real_checkpoint(const json& scene_document) {
   const Scene scene = parse_scene(scene_document);
-  std::atomic<bool> interrupt{false};
   int windows = 0;
   LsControl control;
-  control.interrupt = &interrupt;
   control.progress = [&](const LsProgress&) {
-    if (++windows == 40) interrupt.store(true);
+    if (++windows == 40) request_interrupt();
   };
   const LsResult stopped = run_ls(scene, control);
+  clear_interrupt();
   REQUIRE(stopped.interrupted);
   return {{"format", "hardpack-checkpoint"}, {"version", 1}, {"scene", scene_to_json(scene)},
           {"state", checkpoint_to_json(stopped.checkpoint)}};

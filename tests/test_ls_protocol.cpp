@@ -358,7 +358,7 @@ TEST_CASE("an interrupt in the linear-programming finish: the compression's pack
   CHECK(stopped.packing.packing_fraction() < whole.packing.packing_fraction());
   CHECK(hardpack::testing::smallest_relative_gap(stopped.packing) >= -1e-12);
   const LsCheckpoint checkpoint =
-      hardpack::checkpoint_from_json(json::parse(hardpack::checkpoint_to_json(stopped.checkpoint).dump()));
+      hardpack::checkpoint_from_json(json::parse(hardpack::checkpoint_to_json(stopped.checkpoint).dump()), scene);
   LsControl resume;
   resume.resume = &checkpoint;
   const LsResult resumed = run_ls(scene, resume);
