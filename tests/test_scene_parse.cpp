@@ -105,6 +105,12 @@ std::vector<Rejection> rejections() {
       {scene_with({{"box", {{"aspect", {1, 2}}}}}), "box.aspect", "[1,2]"},
       {scene_with({{"dimension", 2}, {"box", {{"aspect", {1, 2, 3}}}}}), "box.aspect", "[1,2,3]"},
       {scene_with({{"box", {{"aspect", {1, 0, 1}}}}}), "box.aspect[1]", "0"},
+      // Boxes whose particles would grow wider than the box (they would overlap their own images):
+      // the shortest length must reach (1 / phi_0)^(1/d) initial diameters, 1.494 at LS's phi_0 = 0.3.
+      {scene_with({{"particles", {{"count", 50}}}, {"box", {{"aspect", {1, 1, 0.1}}}}}),
+       "box.aspect: the box would be 0.9556 initial mean diameters along z, shorter than the 1.494", "", false},
+      {scene_with({{"dimension", 2}, {"particles", {{"count", 50}}}, {"protocol", {{"type", "mc"}}}, {"box", {{"aspect", {1, 0.02}}}}}),
+       "box.aspect: the box would be 1.253 initial mean diameters along y, shorter than the 1.414", "", false},
       {scene_with({{"protocol", {{"type", "fire"}}}}), "protocol.type", "\"fire\""},
       {scene_with({{"protocol", {{"initial_packing_fraction", 0.5}}}}), "protocol.initial_packing_fraction", "0.5"},
       {scene_with({{"protocol", {{"initial_packing_fraction", 0}}}}), "protocol.initial_packing_fraction", "0"},
@@ -178,8 +184,8 @@ std::vector<std::filesystem::path> scene_files() {
 std::vector<Scene> unusual_scenes() {
   return {
       hardpack::parse_scene(scene_with(
-          {{"particles", {{"count", 3}, {"distribution", {{"type", "list"}, {"radii", {0.1 + 0.2, 1.0 / 3.0, 7.0}}}}}},
-           {"box", {{"aspect", {1.0, std::numbers::pi, 0.7}}}},
+          {{"particles", {{"count", 3}, {"distribution", {{"type", "list"}, {"radii", {0.1 + 0.2, 1.0 / 3.0, 0.35}}}}}},
+           {"box", {{"aspect", {1.0, std::numbers::pi / 3, 0.7 + 0.2}}}},
            {"protocol",
             {{"initial_packing_fraction", 0.1 + 0.2},
              {"growth_rate", 0},
@@ -403,7 +409,7 @@ TEST_CASE("monodisperse and list radii have number-mean diameter 1") {
   const auto radii = hardpack::make_relative_radii(hardpack::parse_scene(scene_with()));
   CHECK(radii == std::vector<double>(10, 0.5));
   const auto listed = hardpack::make_relative_radii(hardpack::parse_scene(
-      scene_with({{"particles", {{"count", 3}, {"distribution", {{"type", "list"}, {"radii", {1, 2, 3}}}}}}})));
+      scene_with({{"dimension", 2}, {"particles", {{"count", 3}, {"distribution", {{"type", "list"}, {"radii", {1, 2, 3}}}}}}})));
   REQUIRE(listed.size() == 3);
   CHECK(listed[0] == doctest::Approx(0.25).epsilon(1e-15));
   CHECK(listed[1] == doctest::Approx(0.5).epsilon(1e-15));

@@ -94,6 +94,31 @@ void add_floppy_particles(CollectiveJamming& program, const CollectiveJamming& f
 
 }  // namespace
 
+namespace {
+
+// Hard particles do not overlap: a pair deeper than the contact tolerance makes the packing soft (or
+// broken), and the certificate, which takes contacts as closed constraints, does not apply.
+void require_no_deep_overlaps(const ContactNetwork& network) {
+  const double depth = std::abs(network.gap_tolerance);
+  std::size_t overlapping = 0;
+  const Contact* deepest = nullptr;
+  for (const Contact& contact : network.contacts) {
+    if (!(contact.gap < -depth)) continue;
+    ++overlapping;
+    if (!deepest || contact.gap < deepest->gap) deepest = &contact;
+  }
+  if (!deepest) return;
+  std::ostringstream text;
+  text.precision(3);
+  text << "the hard-particle jamming certificate does not apply: " << overlapping
+       << " pair image(s) overlap by more than the contact tolerance " << depth << "; the deepest, particles "
+       << deepest->i << " and " << deepest->j << ", by " << -deepest->gap
+       << " of r_i + r_j (a contact tolerance above that takes the overlapping pairs as contacts)";
+  throw std::invalid_argument(text.str());
+}
+
+}  // namespace
+
 JammingCertificate certify_jamming(const Packing& packing, const JammingCertificateOptions& options) {
   // The proof reads these too, so they are checked here, not only by the program that uses them.
   if (!(options.collective.displacement_bound > 0) ||
@@ -106,6 +131,7 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   JammingCertificate c;
   c.options = options;
   c.network = compute_contact_network(packing, {options.contact_tolerance});
+  require_no_deep_overlaps(c.network);
   c.network_seconds = seconds_since(start);
   std::vector<std::uint8_t> backbone(packing.size());
   for (std::size_t i = 0; i < packing.size(); ++i) backbone[i] = !c.network.rattler[i];

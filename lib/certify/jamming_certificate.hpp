@@ -91,6 +91,8 @@ struct JammingCertificate {
   double network_seconds = 0, total_seconds = 0;
 };
 
+// Throws std::invalid_argument when a pair overlaps by more than the contact tolerance (relative gap
+// below -|contact_tolerance|): the certificate is for hard particles, and says why it does not apply.
 JammingCertificate certify_jamming(const Packing& packing, const JammingCertificateOptions& options = {});
 
 // The certificate as a JSON object: verdict, counts, tolerances, timings, the unjammed particles and

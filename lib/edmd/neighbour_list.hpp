@@ -9,8 +9,8 @@
 // Each entry stores the neighbour's index and the periodic image it is seen through, so the event loop
 // does no minimum-image arithmetic and boxes smaller than two diameters (small-N enumeration) work.
 // Lists have a common capacity, grown when a particle needs more; a cell grid over the ball centres
-// finds new neighbours, or a scan over all particles and images when the box holds fewer than three
-// cells per side.
+// finds new neighbours, with one cell met under several images along an axis too thin for three
+// cells, or a scan over all particles and images when every axis is that thin.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -80,6 +80,8 @@ class NeighbourList {
   std::vector<std::uint16_t> counts_;
   // Cell grid over ball centres (intrusive singly linked lists), unused when the box is too small.
   bool use_grid_ = false;
+  // Three cells or more along every axis: each pair is seen through one image only.
+  bool each_pair_listed_once() const { return use_grid_ && cells_per_side_.minCoeff() >= 3; }
   IntVec<Dim> cells_per_side_ = IntVec<Dim>::Ones();
   Vec<Dim> inverse_cell_size_ = Vec<Dim>::Ones();
   std::vector<std::uint32_t> cell_heads_;

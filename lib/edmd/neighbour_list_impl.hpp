@@ -39,15 +39,18 @@ std::size_t NeighbourList<Dim>::bytes() const {
 template <int Dim>
 void NeighbourList<Dim>::setup_grid(double largest_ball_radius) {
   // Cells at least one ball diameter wide (with headroom for growth) so that overlapping balls sit in
-  // adjacent cells; at least three cells per side so that every neighbour cell is distinct.
+  // adjacent cells; at least three cells per side so that every neighbour cell is distinct. A thin
+  // axis, narrower than three cells, gets one cell met under the images -2..2 as in the scan, so
+  // that one thin axis (a slab, a long tube) does not turn every rebuild into a scan of all N. With
+  // every axis thin (small N) the scan remains.
   largest_ball_radius_ = largest_ball_radius * 1.1;
   const double cell_min = 2.0 * largest_ball_radius_;
-  use_grid_ = true;
+  use_grid_ = false;
   std::size_t total = 1;
   for (int k = 0; k < Dim; ++k) {
     const int n = static_cast<int>(std::floor(box_[k] / cell_min));
-    if (n < 3) use_grid_ = false;
-    cells_per_side_[k] = std::max(n, 1);
+    if (n >= 3) use_grid_ = true;
+    cells_per_side_[k] = n < 3 ? 1 : n;
     inverse_cell_size_[k] = cells_per_side_[k] / box_[k];
     total *= static_cast<std::size_t>(cells_per_side_[k]);
   }
@@ -55,11 +58,11 @@ void NeighbourList<Dim>::setup_grid(double largest_ball_radius) {
   while (use_grid_ && total > 2 * centres_.size() + 27) {
     total = 1;
     for (int k = 0; k < Dim; ++k) {
-      cells_per_side_[k] = std::max(3, cells_per_side_[k] * 4 / 5);
+      if (cells_per_side_[k] > 1) cells_per_side_[k] = std::max(3, cells_per_side_[k] * 4 / 5);
       inverse_cell_size_[k] = cells_per_side_[k] / box_[k];
       total *= static_cast<std::size_t>(cells_per_side_[k]);
     }
-    if (std::all_of(cells_per_side_.data(), cells_per_side_.data() + Dim, [](int n) { return n == 3; })) break;
+    if (std::all_of(cells_per_side_.data(), cells_per_side_.data() + Dim, [](int n) { return n <= 3; })) break;
   }
   cell_heads_.assign(use_grid_ ? total : 0, detail::no_particle);
   if (use_grid_) {
@@ -106,16 +109,23 @@ void NeighbourList<Dim>::for_each_overlapping_ball(std::uint32_t i, Visit&& visi
     IntVec<Dim> home;
     for (int k = 0; k < Dim; ++k)
       home[k] = std::clamp(static_cast<int>(ci[k] * inverse_cell_size_[k]), 0, cells_per_side_[k] - 1);
-    constexpr int stencil = Dim == 2 ? 9 : 27;
+    int stencil = 1;  // 3 cells along each axis, the 5 images of the one cell along a thin one
+    for (int k = 0; k < Dim; ++k) stencil *= cells_per_side_[k] == 1 ? 2 * image_range + 1 : 3;
     for (int s = 0; s < stencil; ++s) {
       std::size_t cell = 0, stride = 1;
       std::uint32_t code = 0, weight = 1;
       int rest = s;
       for (int k = 0; k < Dim; ++k) {
-        int c = home[k] + rest % 3 - 1, image = 0;
-        rest /= 3;
-        if (c < 0) { c += cells_per_side_[k]; image = -1; }
-        if (c >= cells_per_side_[k]) { c -= cells_per_side_[k]; image = 1; }
+        int c = 0, image = 0;
+        if (cells_per_side_[k] == 1) {
+          image = rest % (2 * image_range + 1) - image_range;
+          rest /= 2 * image_range + 1;
+        } else {
+          c = home[k] + rest % 3 - 1;
+          rest /= 3;
+          if (c < 0) { c += cells_per_side_[k]; image = -1; }
+          if (c >= cells_per_side_[k]) { c -= cells_per_side_[k]; image = 1; }
+        }
         cell += static_cast<std::size_t>(c) * stride;  // same axis order as cell_of
         stride *= static_cast<std::size_t>(cells_per_side_[k]);
         code += static_cast<std::uint32_t>(image + image_range) * weight;
@@ -156,7 +166,7 @@ void NeighbourList<Dim>::remove_entry(std::uint32_t i, std::uint32_t j) {
   for (std::uint32_t k = 0; k < counts_[i];) {
     if (index_of(list[k]) == j) {
       list[k] = list[--counts_[i]];
-      if (use_grid_) return;  // with a grid, each pair is listed once
+      if (each_pair_listed_once()) return;
     } else {
       ++k;
     }
@@ -189,7 +199,7 @@ void NeighbourList<Dim>::rebuild(std::uint32_t i, const Vec<Dim>& centre, double
   for (std::uint32_t k = 0; k < counts_[i]; ++k) {
     const std::uint32_t j = index_of(list[k]);
     // In tiny boxes j may appear through several images: remove_entry clears them all at once.
-    if (use_grid_ || std::none_of(list, list + k, [&](std::uint32_t e) { return index_of(e) == j; }))
+    if (each_pair_listed_once() || std::none_of(list, list + k, [&](std::uint32_t e) { return index_of(e) == j; }))
       remove_entry(j, i);
   }
   counts_[i] = 0;

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "analysis/contact_network.hpp"
+#include "core/box_fit.hpp"
 #include "interop/extended_xyz.hpp"
 #include "interop/lammps_data.hpp"
 #include "interop/lammps_dump.hpp"
@@ -69,7 +70,9 @@ PackingFormat packing_format_of_path(const std::string& path) {
                         "': name it with --from or --to, one of " + packing_format_list());
 }
 
-ImportedPacking import_packing(const std::string& path, PackingFormat format, const ReadOptions& options) {
+namespace {
+
+ImportedPacking read_packing(const std::string& path, PackingFormat format, const ReadOptions& options) {
   switch (format) {
     case PackingFormat::json: return {load_packing(path), {}, false, ""};
     case PackingFormat::lammps_data: return read_lammps_data(path, options);
@@ -80,6 +83,15 @@ ImportedPacking import_packing(const std::string& path, PackingFormat format, co
     case PackingFormat::xyzd: return read_xyzd(path, options);
   }
   throw std::logic_error("import_packing: unhandled format");
+}
+
+}  // namespace
+
+ImportedPacking import_packing(const std::string& path, PackingFormat format, const ReadOptions& options) {
+  ImportedPacking imported = read_packing(path, format, options);
+  if (const auto misfit = find_box_misfit(imported.packing))
+    throw ValidationError(path + ": " + describe_box_misfit(*misfit, imported.where(misfit->particle)));
+  return imported;
 }
 
 void check_no_overlaps(const ImportedPacking& imported, const std::string& path, double tolerance) {

@@ -21,6 +21,8 @@ PackingFormat packing_format_of_path(const std::string& path);
 // "json, lammps-data (.data .lammpsdata), ...": for usage and error messages.
 std::string packing_format_list();
 
+// Reads any format. A particle wider than the box (core/box_fit.hpp) is a ValidationError naming the
+// file, the particle and where it is in the file.
 ImportedPacking import_packing(const std::string& path, PackingFormat format, const ReadOptions& options);
 
 // Overlaps are errors for a hard-particle packing: throws ValidationError naming the file, the

@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/box_fit.hpp"
 #include "io/atomic_file.hpp"
 #include "scene/scene.hpp"
 
@@ -174,6 +175,8 @@ Packing packing_from_json(const json& document) {
   const json& particles = member(document, "", "particles");
   packing.radii = radii_from_json(particles);
   packing.positions = positions_from_json(particles, packing.box, packing.radii.size());
+  if (const auto misfit = find_box_misfit(packing))
+    throw ValidationError(entry_path("particles.radii", misfit->particle) + ": " + describe_box_misfit(*misfit));
   return packing;
 }
 

@@ -13,8 +13,9 @@ namespace hardpack {
 nlohmann::json packing_to_json(const Packing& packing);
 
 // Reads a packing document, validating it: wrong format or version, missing or mistyped fields, a
-// dimension other than 2 or 3, box lengths <= 0, N = 0, radii <= 0, non-finite numbers and positions
-// outside [0, L) are rejected with a ValidationError naming the field.
+// dimension other than 2 or 3, box lengths <= 0, N = 0, radii <= 0, non-finite numbers, positions
+// outside [0, L) and a particle wider than the box (core/box_fit.hpp) are rejected with a
+// ValidationError naming the field.
 Packing packing_from_json(const nlohmann::json& document);
 Packing load_packing(const std::string& path);
 

@@ -43,6 +43,7 @@ class LsRun {
   LsRun(const Scene& scene, const LsControl& control)
       : scene_(scene), control_(control), radii_(make_relative_radii(scene)),
         n_(radii_.size()), protocol_(scene.ls) {
+    check_box_holds_growth(scene);
     const std::vector<double> lengths = box_lengths(scene, radii_, protocol_.initial_packing_fraction);
     for (int k = 0; k < Dim; ++k) box_[k] = lengths[k];
     if (control.resume) {

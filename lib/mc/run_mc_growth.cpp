@@ -12,10 +12,9 @@ namespace hardpack {
 McResult run_mc_growth(const Scene& scene, std::uint64_t trial_index,
                        const std::function<void(const McProgress&)>& progress) {
   const auto start = std::chrono::steady_clock::now();
+  check_box_holds_growth(scene);
   std::vector<double> radii = make_relative_radii(scene);
-  const double box_fraction = scene.mc.initial_packing_fraction > 0 ? scene.mc.initial_packing_fraction
-                                                                    : (scene.dimension == 2 ? 0.5 : 0.3);
-  const std::vector<double> box = box_lengths(scene, radii, box_fraction);
+  const std::vector<double> box = box_lengths(scene, radii, box_packing_fraction(scene));
 
   RandomEngine random = make_engine(scene.seed, RandomStream::monte_carlo, trial_index);
   std::vector<double> positions(radii.size() * scene.dimension);

@@ -25,8 +25,8 @@ struct McResult {
   double wall_seconds = 0;
 };
 
-// The box is box_lengths(scene, relative radii, phi_box) with phi_box = mc.initial_packing_fraction
-// if it is > 0, else 0.5 in 2D and 0.3 in 3D. The method is scale-free (radii are grown by the exact
+// The box is box_lengths(scene, relative radii, phi_box) with phi_box = box_packing_fraction(scene):
+// mc.initial_packing_fraction if it is > 0, else 0.5 in 2D and 0.3 in 3D. The method is scale-free (radii are grown by the exact
 // factor to contact, moves are in units of the radii), so phi_box only sets the length unit of the
 // output: the box is that of the relative radii at phi_box, and the final radii are whatever fits.
 // The starting points are uniform in the box, drawn from make_engine(seed, monte_carlo, trial_index),

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <initializer_list>
+#include <iomanip>
 #include <ios>
 #include <limits>
 #include <numeric>
@@ -17,6 +18,7 @@
 
 #include <boost/random/uniform_real_distribution.hpp>
 
+#include "core/box_fit.hpp"
 #include "core/geometry.hpp"
 #include "core/random.hpp"
 
@@ -391,6 +393,7 @@ Scene parse_scene(const json& document) {
   read_protocol(root.object_or_empty("protocol"), scene);
   scene.seed = root.integer("seed", 0).value_or(scene.seed);
   scene.engine = read_engine(root.object_or_empty("engine"));
+  check_box_holds_growth(scene);
   return scene;
 }
 
@@ -462,6 +465,36 @@ std::vector<double> box_lengths(const Scene& scene, const std::vector<double>& r
   const double scale = std::pow(particle_volume / packing_fraction / aspect_volume, 1.0 / scene.dimension);
   for (double& length : lengths) length *= scale;
   return lengths;
+}
+
+double box_packing_fraction(const Scene& scene) {
+  if (scene.protocol == Scene::ProtocolKind::ls) return scene.ls.initial_packing_fraction;
+  if (scene.mc.initial_packing_fraction > 0) return scene.mc.initial_packing_fraction;
+  return scene.dimension == 2 ? 0.5 : 0.3;
+}
+
+void check_box_holds_growth(const Scene& scene) {
+  const std::vector<double> radii = make_relative_radii(scene);
+  const double packing_fraction = box_packing_fraction(scene);
+  const std::vector<double> lengths = box_lengths(scene, radii, packing_fraction);
+  const double largest = 2 * *std::ranges::max_element(radii);
+  const double needed = largest_reachable_diameter(largest, packing_fraction, scene.dimension);
+  const auto shortest = std::ranges::min_element(lengths);
+  if (*shortest >= needed) return;
+  // The lengths scale as N^(1/d) for a given distribution (and the aspect ratios).
+  const double particles_needed =
+      std::ceil(static_cast<double>(scene.count) * std::pow(needed / *shortest, scene.dimension));
+  std::ostringstream text;
+  text.precision(4);
+  text << "box.aspect: the box would be " << *shortest << " initial mean diameters along "
+       << "xyz"[shortest - lengths.begin()] << ", shorter than the " << needed
+       << " that its largest particle (initial diameter " << largest
+       << ") can grow to before the packing fraction, from " << packing_fraction
+       << " (protocol.initial_packing_fraction), reaches 1: it would overlap its own periodic image. The shortest box "
+          "length must be at least "
+       << needed << ": a less elongated box.aspect, or about " << std::fixed << std::setprecision(0) << particles_needed
+       << " particles or more";
+  throw ValidationError(text.str());
 }
 
 }  // namespace hardpack

@@ -99,4 +99,14 @@ std::vector<double> make_relative_radii(const Scene& scene);
 // Box lengths for the scene's particles at the given packing fraction, with the scene's aspect ratios.
 std::vector<double> box_lengths(const Scene& scene, const std::vector<double>& radii, double packing_fraction);
 
+// The packing fraction that sets the scene's box: LS's initial one; MC's initial_packing_fraction
+// when > 0, else 0.5 in 2D and 0.3 in 3D.
+double box_packing_fraction(const Scene& scene);
+
+// The box must hold every particle off its own periodic images for the whole run: its shortest
+// length at least largest_reachable_diameter (core/box_fit.hpp) of the largest relative diameter at
+// box_packing_fraction. Throws ValidationError naming box.aspect and the length needed otherwise.
+// parse_scene calls it; so do the LS and MC runs, for scenes built in code.
+void check_box_holds_growth(const Scene& scene);
+
 }  // namespace hardpack

@@ -76,10 +76,22 @@ int certify(const Arguments& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();
   const nlohmann::json document = load_json(options.packing_path);
-  const Packing packing = packing_from_json(document);
+  const Packing packing = [&] {
+    try {
+      return packing_from_json(document);
+    } catch (const ValidationError& e) {
+      throw ValidationError(options.packing_path + ": " + e.what());
+    }
+  }();
   options.certificate.contact_tolerance = contact_tolerance(options, document);
 
-  const JammingCertificate certificate = certify_jamming(packing, options.certificate);
+  const JammingCertificate certificate = [&] {
+    try {
+      return certify_jamming(packing, options.certificate);
+    } catch (const std::invalid_argument& e) {  // what the certificate cannot take, e.g. deep overlaps
+      throw ValidationError(options.packing_path + ": " + e.what());
+    }
+  }();
   nlohmann::json output = {{"format", "hardpack-jamming-certificate"}, {"version", 1},
                            {"packing", options.packing_path}};
   output.update(certificate_to_json(certificate));
