@@ -1,5 +1,6 @@
 // The pair search within a distance against a brute-force enumeration of every periodic image, in
-// boxes with many cells, fewer than three cells per axis, and narrower than twice the cutoff.
+// boxes with many cells, fewer than three cells per axis, narrower than twice the cutoff along some
+// axes or along all.
 // (Searches by relative gap are checked the same way through the contact network's tests.)
 #include <doctest/doctest.h>
 
@@ -51,6 +52,18 @@ TEST_CASE("pairs within a distance are the brute-force pairs, through every imag
   SUBCASE("boxes narrower than twice the cutoff: several images, particles with their own images") {
     check_against_brute_force(testing::random_packing(3, 20, 1.5, 0.5, 0.5, 44), 1.2);
     check_against_brute_force(testing::random_packing(2, 5, 0.7, 0.5, 0.5, 45), 1.6);
+  }
+  SUBCASE("thin along some axes only (a slab, a tube): cells along the others, every image along them") {
+    // The cube's coordinates squeezed along the thin axes.
+    const auto squeezed = [](Packing packing, const std::vector<double>& box) {
+      for (std::size_t k = 0; k < packing.positions.size(); ++k)
+        packing.positions[k] *= box[k % box.size()] / packing.box[k % box.size()];
+      packing.box = box;
+      return packing;
+    };
+    check_against_brute_force(squeezed(testing::random_packing(3, 300, 6.0, 0.5, 0.5, 46), {6.0, 6.0, 1.5}), 1.2);
+    check_against_brute_force(squeezed(testing::random_packing(3, 200, 6.0, 0.5, 0.5, 47), {6.0, 1.1, 0.9}), 1.2);
+    check_against_brute_force(squeezed(testing::random_packing(2, 100, 8.0, 0.5, 0.5, 48), {8.0, 1.0}), 1.3);
   }
 }
 

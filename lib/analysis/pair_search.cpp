@@ -41,11 +41,14 @@ class PairSearch {
   }
 
   void run() {
-    // A pair in range no longer than half the box along every axis has a single image in range, the
-    // minimum one. Otherwise (boxes narrower than twice the range) search all images.
-    bool single_image = true;
-    for (int a = 0; a < Dim; ++a) single_image = single_image && 2 * longest_in_range_ <= box_[a];
-    if (single_image) {
+    // Along an axis at least twice as long as any pair in range, a pair has a single image in range,
+    // the minimum one. Along a thinner axis it may have several: cells along the long axes, every
+    // image along the thin ones (a slab, a tube), all images of all pairs when every axis is thin.
+    for (int a = 0; a < Dim; ++a) {
+      thin_[a] = 2 * longest_in_range_ > box_[a];
+      thin_axes_ += thin_[a];
+    }
+    if (thin_axes_ < Dim) {
       search_cells();
     } else {
       search_all_images();
@@ -78,7 +81,7 @@ class PairSearch {
     // More cells than about 2 N only costs memory: cap them, larger cells stay correct.
     const int cap = std::max(2, static_cast<int>(std::ceil(std::pow(2.0 * packing_.size(), 1.0 / Dim))));
     for (int a = 0; a < Dim; ++a)
-      cells_[a] = std::clamp(static_cast<int>(std::min(box_[a] / search_radius_, 1e9)), 2, cap);
+      cells_[a] = thin_[a] ? 1 : std::clamp(static_cast<int>(std::min(box_[a] / search_radius_, 1e9)), 2, cap);
     const int cell_count = cells_.prod();
     std::vector<int> cell_of(packing_.size());
     std::vector<int> first(cell_count + 1, 0);
@@ -117,39 +120,51 @@ class PairSearch {
             const std::uint32_t j = members[q];
             if (i >= j) continue;
             Vec<Dim> separation = position(j) - x_i;
+            if (thin_axes_ > 0) {
+              consider_images(i, j, separation);
+              continue;
+            }
             for (int a = 0; a < Dim; ++a) separation[a] = minimum_image(separation[a], box_[a]);
             consider(i, j, separation);
           }
         }
       }
     }
+    // A particle may reach its own images along the thin axes.
+    if (thin_axes_ > 0)
+      for (std::uint32_t i = 0; i < packing_.size(); ++i) consider_images(i, i, Vec<Dim>::Zero());
   }
 
   // (image shift, separation component) along one axis; three fit unless the box is narrower than
   // the reach.
   using AxisImages = boost::container::small_vector<std::pair<int, double>, 3>;
 
-  // Boxes narrower than twice the range: every pair, through every image within reach, including a
-  // particle's own images. Image shifts s and -s of a particle with itself are one image pair: keep
-  // the shift whose first non-zero component is positive.
+  // Boxes narrower than twice the range along every axis: every pair, through every image within
+  // reach, including a particle's own images.
   void search_all_images() const {
+    for (std::uint32_t i = 0; i < packing_.size(); ++i)
+      for (std::uint32_t j = i; j < packing_.size(); ++j) consider_images(i, j, position(j) - position(i));
+  }
+
+  // The images of pair i <= j at separation base (x_j - x_i, unwrapped) within reach: the minimum
+  // one along the long axes, every one along the thin axes. Image shifts s and -s of a particle with
+  // itself are one image pair: keep the shift whose first non-zero component is positive.
+  void consider_images(std::uint32_t i, std::uint32_t j, const Vec<Dim>& base) const {
     std::array<AxisImages, Dim> candidates;
-    for (std::uint32_t i = 0; i < packing_.size(); ++i) {
-      for (std::uint32_t j = i; j < packing_.size(); ++j) {
-        const double pair_reach = reach(i, j);
-        const Vec<Dim> base = position(j) - position(i);
-        for (int a = 0; a < Dim; ++a) {
-          candidates[a].clear();
-          const double nearest = minimum_image(base[a], box_[a]);
-          const int shifts = static_cast<int>(std::ceil(pair_reach / box_[a]));
-          for (int k = -shifts; k <= shifts; ++k) {
-            const double component = nearest + k * box_[a];
-            if (std::abs(component) < pair_reach) candidates[a].emplace_back(k, component);
-          }
-        }
-        visit_images(i, j, candidates, 0, Vec<Dim>::Zero(), 0);
+    const double pair_reach = reach(i, j);
+    for (int a = 0; a < Dim; ++a) {
+      const double nearest = minimum_image(base[a], box_[a]);
+      if (!thin_[a]) {
+        candidates[a].emplace_back(0, nearest);
+        continue;
+      }
+      const int shifts = static_cast<int>(std::ceil(pair_reach / box_[a]));
+      for (int k = -shifts; k <= shifts; ++k) {
+        const double component = nearest + k * box_[a];
+        if (std::abs(component) < pair_reach) candidates[a].emplace_back(k, component);
       }
     }
+    visit_images(i, j, candidates, 0, Vec<Dim>::Zero(), 0);
   }
 
   // Walks the product of the per-axis candidates; sign is the sign of the first non-zero shift so far.
@@ -188,6 +203,8 @@ class PairSearch {
   double search_radius_ = 0;               // at least every pair's reach
   double reach_per_contact_distance_ = 0;  // reach / (r_i + r_j), for RelativeGap
   IntVec<Dim> cells_;
+  std::array<bool, Dim> thin_{};  // shorter than twice the longest pair in range
+  int thin_axes_ = 0;
 };
 
 template <bool RelativeGap>

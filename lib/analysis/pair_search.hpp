@@ -1,7 +1,8 @@
 #pragma once
 // The pair search of the analyses: every pair of a periodic packing, and every periodic image of a
-// pair, closer than a distance or with a relative gap below a bound. A cell list; boxes narrower than
-// twice the range fall back to all pairs through all images within reach.
+// pair, closer than a distance or with a relative gap below a bound. A cell list along the axes at
+// least twice the range, every image within reach along the thinner ones (slabs, tubes); boxes
+// thinner than that along every axis fall back to all pairs through all images within reach.
 #include <cstdint>
 #include <functional>
 
