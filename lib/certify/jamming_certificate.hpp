@@ -93,6 +93,8 @@ struct JammingCertificate {
 
 // Throws Interrupted (core/interrupt.hpp) once an interrupt is requested: a certificate is whole or
 // absent, never a verdict from a program stopped early.
+// Throws std::invalid_argument when a pair overlaps by more than the contact tolerance (relative gap
+// below -|contact_tolerance|): the certificate is for hard particles, and says why it does not apply.
 JammingCertificate certify_jamming(const Packing& packing, const JammingCertificateOptions& options = {});
 
 // The certificate as a JSON object: verdict, counts, tolerances, timings, the unjammed particles and

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "analysis/contact_network.hpp"
+#include "core/box_fit.hpp"
 #include "interop/extended_xyz.hpp"
 #include "interop/lammps_data.hpp"
 #include "interop/lammps_dump.hpp"
@@ -94,6 +95,8 @@ void refuse(const std::string& option, const std::string& reason) { throw Valida
 
 ImportedPacking import_packing(const std::string& path, PackingFormat format, const ReadOptions& options) {
   ImportedPacking imported = read_packing(path, format, options);
+  if (const auto misfit = find_box_misfit(imported.packing))
+    throw ValidationError(path + ": " + describe_box_misfit(*misfit, imported.where(misfit->particle)));
   if (options.scale != 1) scale_lengths(imported.packing, options.scale);
   return imported;
 }

@@ -21,7 +21,9 @@ PackingFormat packing_format_of_path(const std::string& path);
 // "json, lammps-data (.data .lammpsdata), ...": for usage and error messages.
 std::string packing_format_list();
 
-// Reads the file, then multiplies every length by options.scale (scale_lengths).
+// Reads any format, then multiplies every length by options.scale (scale_lengths). A particle wider
+// than the box (core/box_fit.hpp) is a ValidationError naming the file, the particle and where it is
+// in the file.
 ImportedPacking import_packing(const std::string& path, PackingFormat format, const ReadOptions& options);
 
 // What a conversion asks of the formats besides reading and writing them.

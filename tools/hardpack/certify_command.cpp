@@ -79,7 +79,13 @@ int certify(const Arguments& args) {
   const auto [document, packing] = load_packing_document(options.packing_path);
   options.certificate.contact_tolerance = contact_tolerance(options, document);
 
-  const JammingCertificate certificate = certify_jamming(packing, options.certificate);
+  const JammingCertificate certificate = [&] {
+    try {
+      return certify_jamming(packing, options.certificate);
+    } catch (const std::invalid_argument& e) {  // what the certificate cannot take, e.g. deep overlaps
+      throw ValidationError(options.packing_path + ": " + e.what());
+    }
+  }();
   nlohmann::json output = {{"format", "hardpack-jamming-certificate"}, {"version", 1},
                            {"packing", options.packing_path}};
   output.update(certificate_to_json(certificate));
