@@ -275,7 +275,7 @@ TEST_CASE("bad option values, repeats, conflicts and options that do not apply: 
       {{"analyze", "p.json", "--only", "contacts", "--rdf-bins", "100"}, "--rdf-bins: does not apply"},
       {{"analyze", "p.json", "--only", "radial", "--triclinic-corners", "all"}, "--triclinic-corners: does not apply"},
       {{"convert", "a.json", "b.json", "--wrap"}, "--wrap: does not apply to json input"},
-      {{"convert", "a.dump", "b.json", "--box", "2,2,2"}, "--box: does not apply to lammps-dump input"},
+      {{"convert", "a.xyz", "b.json", "--box", "2,2,2"}, "--box: does not apply to extxyz input"},
       {{"convert", "a.csv", "b.json", "--xyzd-diameters", "stored"}, "--xyzd-diameters: does not apply to csv input"},
       {{"convert", "a.json", "b.xyz", "--density", "2"}, "--density: does not apply to extxyz output"},
   };
@@ -304,5 +304,5 @@ TEST_CASE("bad option values, repeats, conflicts and options that do not apply: 
   CHECK(equals.errors.find("--threads: must be an integer in [1, 1024], got '2x'") != std::string::npos);
   const Outcome dashed = run(dir, {"certify", "--", "-p.json"});
   CHECK(dashed.status == 2);
-  CHECK(dashed.errors.find("-p.json: cannot open") != std::string::npos);
+  CHECK(dashed.errors.find("-p.json: cannot be read") != std::string::npos);
 }

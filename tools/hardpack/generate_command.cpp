@@ -103,10 +103,17 @@ ContactNetwork write_packing(const GenerateOptions& options, const Scene& scene,
     save(interrupted_during);
     return std::move(report.network);
   }
-  save("jamming_certificate");
-  exit_at_once_on_interrupt("hardpack generate: interrupted during the jamming certificate; " + options.output_path +
-                            " holds the finished packing without one (hardpack certify " + options.output_path +
-                            " gives it)");
+  // The copy written before the certificate is for a signal during it. If that write fails (the
+  // output's directory went away), the run goes on: the final write keeps the whole result elsewhere.
+  std::string on_interrupt = options.output_path + " holds the finished packing without one (hardpack certify " +
+                             options.output_path + " gives it)";
+  try {
+    save("jamming_certificate");
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "hardpack generate: %s\n", e.what());
+    on_interrupt = "the packing could not be written before it (above)";
+  }
+  exit_at_once_on_interrupt("hardpack generate: interrupted during the jamming certificate; " + on_interrupt);
   if (!options.quiet) std::fprintf(stderr, "jamming certificate of %zu particles\n", packing.size());
   JammingCertificateOptions certificate_options;
   certificate_options.contact_tolerance = contact_tolerance;
