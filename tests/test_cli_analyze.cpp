@@ -204,7 +204,7 @@ TEST_CASE("FCC: 12 contacts, isostatic count, fabric, Z(r), q6 and w6, Voronoi o
   CHECK(eos["phi_predicted"].get<double>() == doctest::Approx(12 / (12 + 2 * std::sqrt(3.0))).epsilon(1e-12));
   CHECK(eos["phi_measured"].get<double>() == doctest::Approx(phi).epsilon(1e-12));
   CHECK(a["skipped"].empty());
-  CHECK(a["tolerances"]["contact_gap_source"] == "default");
+  CHECK(a["tolerances"]["contact_gap_source"] == "default (the packing file records none)");
 
   // The jamming certificate: FCC at contact is jammed (a simple-cubic crystal is not: below).
   CHECK(a["certify"]["verdict"] == "jammed");
@@ -537,4 +537,47 @@ TEST_CASE("crystal detection: the joint q4-q6-w4 criterion does not find hcp in 
   const hardpack::testing::CliOutcome zero = run_cli(dir, {"analyze", packing.string(), "--only", "triclinic", "--triclinic-tolerance", "0"});
   CHECK(zero.status == 2);
   CHECK(zero.errors.find("--triclinic-tolerance: must be at least") != std::string::npos);
+}
+
+TEST_CASE("analyze and certify take the contact tolerance by one rule: option, file, pressure, default") {
+  const TemporaryDirectory dir("hardpack-analyze-test");
+  const Packing fcc = hardpack::testing::face_centred_cubic(3);
+  json document = hardpack::packing_to_json(fcc);
+  struct Case {
+    json metrics;
+    std::vector<std::string> analyze_option, certify_option;
+    double tolerance;
+    std::string source;
+  };
+  const std::vector<Case> cases = {
+      {json(), {}, {}, 1e-9, "default (the packing file records none)"},
+      {{{"reduced_pressure", 1e7}}, {}, {}, 1e-4, "packing file (1e3 / metrics.reduced_pressure)"},
+      {{{"reduced_pressure", 1e7}, {"contact_tolerance", 2e-6}}, {}, {}, 2e-6, "packing file (metrics.contact_tolerance)"},
+      {{{"contact_tolerance", 2e-6}}, {"--gap-tolerance", "3e-5"}, {"--contact-tolerance", "3e-5"}, 3e-5, "option"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.source);
+    if (c.metrics.is_null()) document.erase("metrics");
+    else document["metrics"] = c.metrics;
+    const fs::path path = dir / "packing.json";
+    hardpack::save_json(path.string(), document);
+    std::vector<std::string> extra = {"--only", "contacts"};
+    extra.insert(extra.end(), c.analyze_option.begin(), c.analyze_option.end());
+    const json analysis = analyze(dir, path, extra);
+    CHECK(analysis["tolerances"]["contact_gap"].get<double>() == c.tolerance);
+    std::vector<std::string> args = {"certify", path.string(), "-o", (dir / "certificate.json").string(), "--quiet"};
+    args.insert(args.end(), c.certify_option.begin(), c.certify_option.end());
+    const hardpack::testing::CliOutcome certified = run_cli(dir, args);
+    CAPTURE(certified.errors);
+    REQUIRE(certified.status == 0);
+    const json certificate = json::parse(hardpack::testing::read_text(dir / "certificate.json"));
+    CHECK(certificate["tolerances"]["contact_tolerance"].get<double>() == c.tolerance);
+    if (c.source == "option") {
+      CHECK(analysis["tolerances"]["contact_gap_source"] == "--gap-tolerance");
+      CHECK(certificate["contact_tolerance_source"] == "--contact-tolerance");
+    } else {
+      CHECK(analysis["tolerances"]["contact_gap_source"] == c.source);
+      CHECK(certificate["contact_tolerance_source"] == c.source);
+    }
+  }
 }

@@ -9,13 +9,34 @@ double contact_tolerance_for_pressure(double reduced_pressure) {
   return std::clamp(1e3 / reduced_pressure, 1e-12, 1e-3);
 }
 
-std::optional<double> recorded_contact_tolerance(const nlohmann::json& document) {
-  const nlohmann::json metrics = document.value("metrics", nlohmann::json::object());
-  if (metrics.contains("contact_tolerance") && metrics["contact_tolerance"].is_number())
-    return metrics["contact_tolerance"].get<double>();
-  if (metrics.contains("reduced_pressure") && metrics["reduced_pressure"].is_number())
-    return contact_tolerance_for_pressure(metrics["reduced_pressure"].get<double>());
+namespace {
+
+// The tolerance the document records, and which member gave it.
+std::optional<ChosenContactTolerance> recorded(const nlohmann::json& document) {
+  const auto metrics = document.find("metrics");
+  if (metrics == document.end() || !metrics->is_object()) return std::nullopt;
+  const auto tolerance = metrics->find("contact_tolerance");
+  if (tolerance != metrics->end() && tolerance->is_number() && *tolerance > 0 && *tolerance < 1)
+    return ChosenContactTolerance{tolerance->get<double>(), "packing file (metrics.contact_tolerance)"};
+  const auto pressure = metrics->find("reduced_pressure");
+  if (pressure != metrics->end() && pressure->is_number() && *pressure > 0)
+    return ChosenContactTolerance{contact_tolerance_for_pressure(pressure->get<double>()),
+                                  "packing file (1e3 / metrics.reduced_pressure)"};
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<double> recorded_contact_tolerance(const nlohmann::json& document) {
+  if (const auto chosen = recorded(document)) return chosen->value;
+  return std::nullopt;
+}
+
+ChosenContactTolerance choose_contact_tolerance(const nlohmann::json& document, std::optional<double> given,
+                                                const std::string& given_by) {
+  if (given) return {*given, given_by};
+  if (const auto chosen = recorded(document)) return *chosen;
+  return {default_contact_tolerance, "default (the packing file records none)"};
 }
 
 PackingReport report_packing(const Packing& packing, double gap_tolerance) {

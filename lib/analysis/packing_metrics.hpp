@@ -1,6 +1,7 @@
 #pragma once
 // The "metrics" and "contacts" members of a packing file: what a generator reports about its packing.
 #include <optional>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -15,9 +16,19 @@ namespace hardpack {
 // Bounded to [1e-12, 1e-3].
 double contact_tolerance_for_pressure(double reduced_pressure);
 
-// The contact tolerance a packing document records: its metrics.contact_tolerance, else the rule
-// above from its metrics.reduced_pressure; empty when it has neither.
+// The contact tolerance a packing document records: its metrics.contact_tolerance (in (0, 1)), else
+// the rule above from its metrics.reduced_pressure; empty when it has neither.
 std::optional<double> recorded_contact_tolerance(const nlohmann::json& document);
+
+// The contact tolerance to analyse a packing document with, and where it came from: the one the
+// user gave (`given`, named by `given_by`), else the recorded one, else default_contact_tolerance.
+// Every command that reads a packing file (analyze, certify, render) takes its tolerance from here.
+struct ChosenContactTolerance {
+  double value;
+  std::string source;
+};
+ChosenContactTolerance choose_contact_tolerance(const nlohmann::json& document, std::optional<double> given,
+                                                const std::string& given_by);
 
 struct PackingReport {
   nlohmann::json metrics;   // packing_fraction, contacts, rattlers, coordination, isostatic, ...

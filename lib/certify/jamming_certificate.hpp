@@ -56,7 +56,7 @@ inline constexpr std::size_t certify_by_default_up_to = 2000;
 inline constexpr std::size_t certify_by_linear_algebra_up_to = 10000;
 
 struct JammingCertificateOptions {
-  double contact_tolerance = 1e-9;      // relative gap of a contact (packing_metrics.hpp's rule from p)
+  double contact_tolerance = default_contact_tolerance;  // relative gap of a contact (packing_metrics.hpp's rule)
   double force_tolerance = 1e-6;        // largest residual per contact, in mean forces, of a balanced backbone
   double max_unjammed_fraction = 0.01;  // of the backbone, for "jammed except K particles"
   bool linear_algebra_first = true;     // try the rigidity factorisation before the linear programs

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "analysis/contact_network.hpp"
+#include "analysis/packing_metrics.hpp"
 #include "analysis_output.hpp"
 #include "analysis_report.hpp"
 #include "backbone_text.hpp"
@@ -29,8 +30,6 @@ namespace {
 
 using nlohmann::json;
 
-// Used when neither --gap-tolerance nor the packing file gives a contact tolerance.
-constexpr double default_gap_tolerance = 1e-9;
 
 struct Section {
   const char* name;
@@ -81,7 +80,8 @@ AnalyzeOptions parse(const Arguments& args) {
   line.option({.name = "--per-particle", .help = "per-particle arrays in the JSON too (they are always in the CSV files)",
                .set = set_to(o.per_particle, true)});
   line.option({.name = "--gap-tolerance", .value = "X", .help = "relative gap of a contact",
-               .default_shown = "the packing file's metrics.contact_tolerance, else " + shown(default_gap_tolerance),
+               .default_shown = "the packing file's metrics.contact_tolerance, else the rule from its metrics.reduced_pressure, else " +
+                                shown(default_contact_tolerance),
                .set = [&](const std::string& v) { o.gap_tolerance = number_value(v, {0, 1, true, true}); }});
   line.option({.name = "--nearest", .value = "K", .help = "order: k of the k-nearest-neighbour bond order",
                .default_shown = "12 in 3D, 6 in 2D",
@@ -157,16 +157,6 @@ AnalyzeOptions parse(const Arguments& args) {
   return o;
 }
 
-// The contact tolerance and where it came from.
-std::pair<double, std::string> contact_tolerance(const AnalyzeOptions& options, const json& document) {
-  if (options.gap_tolerance > 0) return {options.gap_tolerance, "--gap-tolerance"};
-  const json* metrics = document.contains("metrics") ? &document["metrics"] : nullptr;
-  if (metrics && metrics->is_object() && metrics->contains("contact_tolerance") && (*metrics)["contact_tolerance"].is_number()) {
-    const double tolerance = (*metrics)["contact_tolerance"].get<double>();
-    if (tolerance > 0 && tolerance < 1) return {tolerance, "packing file (metrics.contact_tolerance)"};
-  }
-  return {default_gap_tolerance, "default"};
-}
 
 // Overlaps deeper than the contact tolerance: a warning with their number and the deepest.
 std::optional<std::string> overlap_warning(const Packing& packing, double tolerance, json& record) {
@@ -228,7 +218,8 @@ int analyze(const Arguments& args) {
   }
   timings["read"] = seconds_since(clock);
 
-  const auto [tolerance, tolerance_source] = contact_tolerance(options, document);
+  const auto [tolerance, tolerance_source] = choose_contact_tolerance(
+      document, options.gap_tolerance > 0 ? std::optional<double>(options.gap_tolerance) : std::nullopt, "--gap-tolerance");
   if (packing.dimension == 3 && selected(options, "triclinic") &&
       options.triclinic_tolerance < smallest_angle_tolerance(tolerance))
     throw ValidationError("--triclinic-tolerance: must be at least " + format_number("%.3g", smallest_angle_tolerance(tolerance)) +

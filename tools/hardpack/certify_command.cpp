@@ -42,7 +42,8 @@ CertifyOptions parse(const Arguments& args) {
   line.option({.name = "--forces", .value = "FILE.csv", .help = "the contact forces, one row per contact",
                .set = store(o.forces_path)});
   line.option({.name = "--contact-tolerance", .value = "X", .help = "relative gap of a contact",
-               .default_shown = "the packing file's metrics.contact_tolerance, else the rule from its metrics.reduced_pressure",
+               .default_shown = "the packing file's metrics.contact_tolerance, else the rule from its metrics.reduced_pressure, else " +
+                                shown(default_contact_tolerance),
                .set = [&](const std::string& v) { o.contact_tolerance = number_value(v, positive); }});
   line.option({.name = "--displacement-bound", .value = "X", .help = "the linear program's bound D on each displacement, in mean diameters",
                .default_shown = shown(c.collective.displacement_bound),
@@ -60,14 +61,6 @@ CertifyOptions parse(const Arguments& args) {
   return o;
 }
 
-// The contact tolerance: the option, else the one the packing file was analysed with, else the rule
-// from its reduced pressure.
-double contact_tolerance(const CertifyOptions& options, const nlohmann::json& document) {
-  if (options.contact_tolerance) return *options.contact_tolerance;
-  if (const std::optional<double> recorded = recorded_contact_tolerance(document)) return *recorded;
-  throw ValidationError(options.packing_path +
-                        ": no metrics.contact_tolerance or metrics.reduced_pressure: give --contact-tolerance");
-}
 
 }  // namespace
 
@@ -77,7 +70,8 @@ int certify(const Arguments& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();
   const auto [document, packing] = load_packing_document(options.packing_path);
-  options.certificate.contact_tolerance = contact_tolerance(options, document);
+  const ChosenContactTolerance tolerance = choose_contact_tolerance(document, options.contact_tolerance, "--contact-tolerance");
+  options.certificate.contact_tolerance = tolerance.value;
 
   const JammingCertificate certificate = [&] {
     try {
@@ -87,7 +81,7 @@ int certify(const Arguments& args) {
     }
   }();
   nlohmann::json output = {{"format", "hardpack-jamming-certificate"}, {"version", 1},
-                           {"packing", options.packing_path}};
+                           {"packing", options.packing_path}, {"contact_tolerance_source", tolerance.source}};
   output.update(certificate_to_json(certificate));
   output["provenance"] = provenance(
       "certify", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(),

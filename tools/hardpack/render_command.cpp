@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "analysis/contact_network.hpp"
+#include "analysis/packing_metrics.hpp"
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "core/input_file.hpp"
@@ -30,7 +31,7 @@ using nlohmann::json;
 struct RenderOptions {
   std::string input, output;
   std::optional<PackingFormat> from;
-  double contact_tolerance = 1e-9;  // for packings whose file does not give metrics.contact_tolerance
+  std::optional<double> contact_tolerance;  // given: it overrides the file's (choose_contact_tolerance)
   std::string view = "both";        // 3D: projection, slice or both
   std::size_t max_panels = 64;      // contact sheet: the most frequent classes
 };
@@ -51,8 +52,9 @@ RenderOptions parse(const Arguments& args) {
   line.option({.name = "--view", .value = choice_placeholder(choice_names(views)), .help = "what a 3D picture shows",
                .default_shown = o.view, .set = [&](const std::string& v) { o.view = choice_value(v, views); }});
   line.option({.name = "--contact-tolerance", .value = "X",
-               .help = "relative gap of a contact, for files without metrics.contact_tolerance",
-               .default_shown = shown(o.contact_tolerance),
+               .help = "relative gap of a contact",
+               .default_shown = "the packing file's metrics.contact_tolerance, else the rule from its metrics.reduced_pressure, "
+                                "else " + shown(default_contact_tolerance),
                .set = [&](const std::string& v) { o.contact_tolerance = number_value(v, positive); }});
   line.option({.name = "--max-panels", .value = "K", .help = "contact sheet: the K most frequent classes",
                .default_shown = std::to_string(o.max_panels),
@@ -80,11 +82,8 @@ json panel_of(const Packing& packing, double contact_tolerance, const std::strin
           {"contacts", contacts},     {"rattler", network.rattler}};
 }
 
-double tolerance_of(const json& document, double fallback) {
-  const auto metrics = document.find("metrics");
-  if (metrics == document.end() || !metrics->is_object()) return fallback;
-  const auto tolerance = metrics->find("contact_tolerance");
-  return tolerance != metrics->end() && tolerance->is_number() ? tolerance->get<double>() : fallback;
+double tolerance_of(const json& document, std::optional<double> given) {
+  return choose_contact_tolerance(document, given, "--contact-tolerance").value;
 }
 
 // A frequency as a percentage to one decimal; a rare class that would print as 0.0 % reads "< 0.1 %".
@@ -121,7 +120,7 @@ json render_spec(const RenderOptions& o) {
   json spec = {{"view", o.view}, {"title", name}};
   if (format != PackingFormat::json) {
     ImportedPacking imported = import_packing(o.input, format, {});
-    spec["panels"] = json::array({panel_of(imported.packing, o.contact_tolerance, "")});
+    spec["panels"] = json::array({panel_of(imported.packing, tolerance_of(json::object(), o.contact_tolerance), "")});
     return spec;
   }
   const json document = load_json(o.input);
