@@ -2,7 +2,8 @@
 // boxes with many cells, fewer than three cells per axis, narrower than twice the cutoff along some
 // axes or along all. (Searches by relative gap are checked the same way through the contact network's
 // tests.) With sizes 1000 apart, searches by relative and by surface gap against the same brute force,
-// in boxes where every size class has its grid and where the largest class is narrower than its range.
+// in boxes where every size class has its grid, where the largest class is narrower than its range,
+// and in slabs and tubes thin for the coarse classes only.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -37,6 +38,14 @@ void check_against_brute_force(const Packing& packing, double cutoff) {
     CHECK(found[k].j == expected[k].j);
     CHECK(found[k].gap == doctest::Approx(expected[k].gap).epsilon(1e-12));
   }
+}
+
+// The packing's coordinates squeezed into `box` (a slab, a tube out of a cube).
+Packing squeezed(Packing packing, const std::vector<double>& box) {
+  for (std::size_t k = 0; k < packing.positions.size(); ++k)
+    packing.positions[k] *= box[k % box.size()] / packing.box[k % box.size()];
+  packing.box = box;
+  return packing;
 }
 
 // Radii cycling through `radii`, on the positions of a random packing.
@@ -92,6 +101,17 @@ TEST_CASE("sizes 1000 apart: pairs below a relative or surface gap are the brute
     check_wide_ratio(with_radii(testing::random_packing(2, 400, 5.0, 1, 1, 47), {2.0, 0.002, 0.01, 0.003}), 0.3,
                      {.absolute = 0.02, .relative = 0.3});
   }
+  SUBCASE("slab and tube: the coarse classes thin along the short axes, the fine ones with cells there") {
+    // Relative gap 0.5: reach 3 for radius 1, 1.2 for 0.4, 0.09 for 0.03. Slab 2 thick: radii 1 and 0.4
+    // thin along z (several images, particles with their own), the finer classes wide along every
+    // axis. Tube 2.5 x 1.6: radius 1 thin along y and z, radius 0.4 along z only. The surface-gap
+    // bound's reaches, 2.601 and 1.041, make the same classes thin.
+    const std::vector<double> radii{1.0, 0.001, 0.03, 0.002, 0.4};
+    check_wide_ratio(with_radii(squeezed(testing::random_packing(3, 400, 12.0, 1, 1, 50), {12.0, 12.0, 2.0}), radii), 0.5,
+                     {.absolute = 0.001, .relative = 0.3});
+    check_wide_ratio(with_radii(squeezed(testing::random_packing(3, 300, 12.0, 1, 1, 51), {12.0, 2.5, 1.6}), radii), 0.5,
+                     {.absolute = 0.001, .relative = 0.3});
+  }
   SUBCASE("no pair in range") {
     const Packing sparse = with_radii(testing::random_packing(3, 50, 40.0, 1, 1, 48), {1e-3, 1.0});
     check_wide_ratio(sparse, 1e-6, {.absolute = 1e-6, .relative = 0});
@@ -121,13 +141,6 @@ TEST_CASE("pairs within a distance are the brute-force pairs, through every imag
     check_against_brute_force(testing::random_packing(2, 5, 0.7, 0.5, 0.5, 45), 1.6);
   }
   SUBCASE("thin along some axes only (a slab, a tube): cells along the others, every image along them") {
-    // The cube's coordinates squeezed along the thin axes.
-    const auto squeezed = [](Packing packing, const std::vector<double>& box) {
-      for (std::size_t k = 0; k < packing.positions.size(); ++k)
-        packing.positions[k] *= box[k % box.size()] / packing.box[k % box.size()];
-      packing.box = box;
-      return packing;
-    };
     check_against_brute_force(squeezed(testing::random_packing(3, 300, 6.0, 0.5, 0.5, 46), {6.0, 6.0, 1.5}), 1.2);
     check_against_brute_force(squeezed(testing::random_packing(3, 200, 6.0, 0.5, 0.5, 47), {6.0, 1.1, 0.9}), 1.2);
     check_against_brute_force(squeezed(testing::random_packing(2, 100, 8.0, 0.5, 0.5, 48), {8.0, 1.0}), 1.3);

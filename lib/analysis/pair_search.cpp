@@ -44,7 +44,7 @@ class PairSearch {
   void run() {
     make_size_classes();
     for (std::size_t k = 0; k < classes_.size(); ++k) {
-      if (classes_[k].single_image) {
+      if (classes_[k].has_grid()) {
         fill_grid(classes_[k]);
         search_within_cells(classes_[k]);
       } else {
@@ -52,7 +52,7 @@ class PairSearch {
       }
     }
     for (std::size_t k = 0; k < classes_.size(); ++k) {
-      if (!classes_[k].single_image) continue;
+      if (!classes_[k].has_grid()) continue;
       for (std::size_t finer = k + 1; finer < classes_.size(); ++finer)
         for (const std::uint32_t j : classes_[finer].members) search_coarser_cells(j, classes_[k]);
     }
@@ -63,7 +63,9 @@ class PairSearch {
   struct SizeClass {
     std::vector<std::uint32_t> members;  // increasing
     double longest_in_range = 0;         // no pair with its larger member here is longer in range
-    bool single_image = true;            // 2 longest_in_range <= every box length
+    std::array<bool, Dim> thin{};        // box length < 2 longest_in_range: one cell, every image
+    int thin_axes = 0;
+    bool has_grid() const { return thin_axes < Dim; }
     IntVec<Dim> cells;
     std::vector<int> first;              // members of cell c: by_cell[first[c] .. first[c + 1])
     std::vector<std::uint32_t> by_cell;
@@ -94,15 +96,6 @@ class PairSearch {
     if (in_range) visit_(i, j, separation.data());
   }
 
-  // Visits the pair of distinct particles a, b (either order) at separation x_b - x_a.
-  void consider_ordered(std::uint32_t a, std::uint32_t b, const Vec<Dim>& separation) const {
-    if (a < b) {
-      consider(a, b, separation);
-    } else {
-      consider(b, a, -separation);
-    }
-  }
-
   // Classes by the binary exponent of the reach, coarsest first; empty classes are left out.
   void make_size_classes() {
     double largest = 0;
@@ -121,20 +114,25 @@ class PairSearch {
       // The finer particle's own reach is at most the coarser one's, which bounds the pair's reach.
       for (const std::uint32_t i : size_class.members)
         size_class.longest_in_range = std::max(size_class.longest_in_range, own_reach(i));
-      for (int a = 0; a < Dim; ++a)
-        size_class.single_image = size_class.single_image && 2 * size_class.longest_in_range <= box_[a];
+      for (int a = 0; a < Dim; ++a) {
+        size_class.thin[a] = 2 * size_class.longest_in_range > box_[a];
+        size_class.thin_axes += size_class.thin[a];
+      }
     }
   }
 
-  // Cells at least as wide as the class's reach: a pair in range lies in the same or adjacent cells.
-  // Along an axis with fewer than three cells every cell is adjacent to every other, whatever its
-  // width: two cells there cost nothing and keep the particles of each cell pair closer in memory than
-  // one. More cells than about 2 members only cost memory: capped, larger cells stay correct.
+  // Cells at least as wide as the class's reach along its wide axes: a pair in range lies in the same
+  // or adjacent cells. Along an axis with fewer than three cells every cell is adjacent to every
+  // other, whatever its width: two cells there cost nothing and keep the particles of each cell pair
+  // closer in memory than one. One cell along a thin axis. More cells than about 2 members only cost
+  // memory: capped, larger cells stay correct.
   void fill_grid(SizeClass& size_class) const {
     const double width = size_class.longest_in_range * (1 + reach_margin);
-    const int cap = std::max(2, static_cast<int>(std::ceil(std::pow(2.0 * size_class.members.size(), 1.0 / Dim))));
+    const double wide_axes = Dim - size_class.thin_axes;
+    const int cap = std::max(2, static_cast<int>(std::ceil(std::pow(2.0 * size_class.members.size(), 1 / wide_axes))));
     for (int a = 0; a < Dim; ++a)
-      size_class.cells[a] = std::clamp(static_cast<int>(std::min(box_[a] / width, 1e9)), 2, cap);
+      size_class.cells[a] =
+          size_class.thin[a] ? 1 : std::clamp(static_cast<int>(std::min(box_[a] / width, 1e9)), 2, cap);
     const int cell_count = size_class.cells.prod();
     std::vector<int> cell_of(size_class.members.size());
     size_class.first.assign(cell_count + 1, 0);
@@ -176,15 +174,21 @@ class PairSearch {
     return count;
   }
 
-  Vec<Dim> minimum_image_separation(std::uint32_t from, std::uint32_t to) const {
-    Vec<Dim> separation = position(to) - position(from);
+  // The pair i < j whose larger member is in size_class: its minimum image, or with thin axes every
+  // image within reach along them.
+  void consider_pair(std::uint32_t i, std::uint32_t j, const SizeClass& size_class) const {
+    if (size_class.thin_axes > 0) {
+      consider_images(i, j, size_class.thin);
+      return;
+    }
+    Vec<Dim> separation = position(j) - position(i);
     for (int a = 0; a < Dim; ++a) separation[a] = minimum_image(separation[a], box_[a]);
-    return separation;
+    consider(i, j, separation);
   }
 
   // Pairs within one class. Each unordered pair is met from both of its cells; i < j keeps one of the
   // two. A cell lists its members in increasing order, so within one cell the pairs with i < j
-  // follow p.
+  // follow p. With thin axes a member may also reach its own images along them.
   void search_within_cells(const SizeClass& size_class) const {
     const int cell_count = size_class.cells.prod();
     for (int c = 0; c < cell_count; ++c) {
@@ -196,11 +200,13 @@ class PairSearch {
           for (int q = n == c ? p + 1 : size_class.first[n]; q < size_class.first[n + 1]; ++q) {
             const std::uint32_t j = size_class.by_cell[q];
             if (i >= j) continue;
-            consider(i, j, minimum_image_separation(i, j));
+            consider_pair(i, j, size_class);
           }
         }
       }
     }
+    if (size_class.thin_axes > 0)
+      for (const std::uint32_t i : size_class.members) consider_images(i, i, size_class.thin);
   }
 
   // Pairs of particle j with the members of a coarser class, each met once, from j.
@@ -210,7 +216,7 @@ class PairSearch {
       const int n = linear_index(adjacent_cell(cell, coarser.cells, o), coarser.cells);
       for (int q = coarser.first[n]; q < coarser.first[n + 1]; ++q) {
         const std::uint32_t i = coarser.by_cell[q];
-        consider_ordered(i, j, minimum_image_separation(i, j));
+        consider_pair(std::min(i, j), std::max(i, j), coarser);
       }
     }
   }
@@ -219,25 +225,32 @@ class PairSearch {
   // the reach.
   using AxisImages = boost::container::small_vector<std::pair<int, double>, 3>;
 
-  // A class whose range exceeds half a box length: each member with every particle of its own class
-  // (itself included) and of every finer class, through every image within reach. Image shifts s and
-  // -s of a particle with itself are one image pair: keep the shift whose first non-zero component is
-  // positive.
+  // A class thin along every axis: each member with every particle of its own class (itself included)
+  // and of every finer class, through every image within reach.
   void search_all_images(std::size_t k) const {
-    const std::vector<std::uint32_t>& members = classes_[k].members;
+    const SizeClass& size_class = classes_[k];
+    const std::vector<std::uint32_t>& members = size_class.members;
     for (std::size_t p = 0; p < members.size(); ++p) {
-      for (std::size_t q = p; q < members.size(); ++q) search_images(members[p], members[q]);
+      for (std::size_t q = p; q < members.size(); ++q) consider_images(members[p], members[q], size_class.thin);
       for (std::size_t finer = k + 1; finer < classes_.size(); ++finer)
-        for (const std::uint32_t j : classes_[finer].members) search_images(std::min(members[p], j), std::max(members[p], j));
+        for (const std::uint32_t j : classes_[finer].members)
+          consider_images(std::min(members[p], j), std::max(members[p], j), size_class.thin);
     }
   }
 
-  void search_images(std::uint32_t i, std::uint32_t j) const {
+  // The images of pair i <= j within reach: the minimum one along the axes that are not thin, every
+  // one along the thin axes. Image shifts s and -s of a particle with itself are one image pair: keep
+  // the shift whose first non-zero component is positive.
+  void consider_images(std::uint32_t i, std::uint32_t j, const std::array<bool, Dim>& thin) const {
     std::array<AxisImages, Dim> candidates;
     const double pair_reach = reach(i, j);
     const Vec<Dim> base = position(j) - position(i);
     for (int a = 0; a < Dim; ++a) {
       const double nearest = minimum_image(base[a], box_[a]);
+      if (!thin[a]) {
+        candidates[a].emplace_back(0, nearest);
+        continue;
+      }
       const int shifts = static_cast<int>(std::ceil(pair_reach / box_[a]));
       for (int k = -shifts; k <= shifts; ++k) {
         const double component = nearest + k * box_[a];

@@ -6,12 +6,15 @@
 // Cell lists by size class, so that wide size distributions stay linear in N: a particle's reach is
 // the largest separation at which it can be in range of a particle no larger than itself, and the
 // particles are classed by the binary exponent of their reach (class k: reaches within a factor 2,
-// below those of class k - 1). Each class has its own grid, with cells at least as wide as the
-// class's largest reach (at most about 2 cells per member). A pair meets in the grid of its larger
-// member's class, in the same or an adjacent cell: a particle looks for its partners in the grids of
-// its own and every coarser class, 3^d cells each. A class whose reach exceeds half the shortest box
-// length (a box narrower than twice the range) pairs its members with every particle of its own and
-// every finer class through all images within reach instead.
+// below those of class k - 1). Each class has its own grid. An axis at least twice as long as the
+// class's largest reach is wide: there a pair in range has one image in range, the minimum one, and
+// the grid has cells at least as wide as that reach (at most about 2 cells per member). An axis
+// shorter than twice that reach is thin (a slab, a tube): the grid has one cell along it and pairs
+// meet through every image within reach along it, a particle with its own images included. A pair
+// meets in the grid of its larger member's class, in the same or an adjacent cell: a particle looks
+// for its partners in the grids of its own and every coarser class, 3^d cells each. Only a class thin
+// along every axis has no grid: it pairs its members with every particle of its own and every finer
+// class through all images within reach instead.
 #include <cstdint>
 #include <functional>
 
