@@ -107,6 +107,10 @@ TEST_CASE("FCC: 12 contacts, isostatic count, fabric, Z(r), q6 and w6, Voronoi o
   CHECK(contacts["rattlers"] == 0);
   CHECK(contacts["contacts"] == 6 * 256);
   CHECK(contacts["isostatic"]["required"] == 3 * (256 - 1) + 1);
+  // FCC: 1536 contacts against 766 frictionless, 512 frictional: hyperstatic by 770.
+  CHECK(contacts["isostatic"]["excess_contacts"] == 6 * 256 - (3 * (256 - 1) + 1));
+  CHECK(contacts["isostatic"]["backbone"] == "hyperstatic");
+  CHECK(contacts["isostatic"]["frictional_required"] == 256 * 4 / 2);
   CHECK(contacts["P_z"]["all"][12] == 1.0);
   CHECK(contacts["nu"].get<double>() == doctest::Approx(phi).epsilon(1e-12));
   CHECK(contacts["nu_r"] == 0.0);
@@ -133,6 +137,16 @@ TEST_CASE("FCC: 12 contacts, isostatic count, fabric, Z(r), q6 and w6, Voronoi o
   CHECK(radial["dZ_dr"].size() == radial["Z"].size());  // dZ/dr per bin, formerly called g_z
   CHECK(a["contacts"]["rattler_rule"] == "once");
   CHECK(radial["fit"]["gamma"].get<double>() == doctest::Approx(0).scale(1).epsilon(1e-9));
+  CHECK(radial["fit"]["range"][1] == 1.3);
+  CHECK(radial["fit"]["rms_residual"].get<double>() < 1e-9);
+  // --zr-fit-range 1.5 takes in the second shell, 6 more neighbours at sqrt(2) d: Z is 12 then 18 on
+  // (d, 1.5 d], which no power law fits exactly.
+  {
+    const json wide = analyze(dir, dir / "fcc.json", {"--only", "radial", "--zr-fit-range", "1.5"});
+    CHECK(wide["radial"]["fit"]["range"][1] == 1.5);
+    CHECK(wide["radial"]["fit"]["range_option"] == 1.5);
+    CHECK(wide["radial"]["fit"]["rms_residual"].get<double>() > 0.5);
+  }
 
   // The FCC Voronoi cell, a rhombic dodecahedron, has 12 equal faces: facet weights change nothing.
   for (const char* neighbours : {"contacts", "nearest", "voronoi"}) {
@@ -147,8 +161,11 @@ TEST_CASE("FCC: 12 contacts, isostatic count, fabric, Z(r), q6 and w6, Voronoi o
   }
 
   const json& voronoi = a["voronoi"];
-  CHECK(voronoi["omega_global"].get<double>() == doctest::Approx(1 / phi - 1).epsilon(1e-10));
-  CHECK(voronoi["omega_from_phi"].get<double>() == doctest::Approx(1 / phi - 1).epsilon(1e-12));
+  // Equal cells: the particles' mean omega is 1/phi - 1 as well; the volume identity is labelled one.
+  CHECK(voronoi["omega_mean"].get<double>() == doctest::Approx(1 / phi - 1).epsilon(1e-10));
+  CHECK(voronoi["volume_identity"]["omega_volume_weighted"].get<double>() == doctest::Approx(1 / phi - 1).epsilon(1e-10));
+  CHECK(voronoi["volume_identity"]["identity"].get<std::string>().find("by construction") != std::string::npos);
+  CHECK_FALSE(voronoi.contains("omega_global"));
   CHECK(voronoi["mean_cell_volume"].get<double>() == doctest::Approx(64 / n).epsilon(1e-10));
   CHECK(voronoi["mean_faces"].get<double>() == doctest::Approx(12).epsilon(1e-12));
   // Identical cells: k is infinite, which JSON cannot hold (null, with a note). W_min is the regular
@@ -251,7 +268,7 @@ TEST_CASE("triangular disks: 6 contacts, psi6 = 1, omega = 1/phi - 1 with phi = 
   CHECK(a["contacts"]["isostatic"]["required"] == 2 * (80 - 1) + 1);
   CHECK(a["order"]["contacts"]["global_psi6"].get<double>() == doctest::Approx(1).epsilon(1e-12));
   CHECK(a["order"]["nearest"]["mean_local_psi6"].get<double>() == doctest::Approx(1).epsilon(1e-12));
-  CHECK(a["voronoi"]["omega_global"].get<double>() == doctest::Approx(1 / phi - 1).epsilon(1e-10));
+  CHECK(a["voronoi"]["omega_mean"].get<double>() == doctest::Approx(1 / phi - 1).epsilon(1e-10));
   CHECK(a["order"]["voronoi"]["global_psi6"].get<double>() == doctest::Approx(1).epsilon(1e-12));
   // Every cell is the smallest possible one, the regular hexagon: k infinite.
   CHECK(a["voronoi"]["k_gamma_fit"]["k"].is_null());
@@ -374,8 +391,18 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
 
   // The mean of omega^s estimates the particles' mean reduced free volume (for unequal radii not 1/phi - 1).
   std::vector<double> omega, omega_s;
-  for (const json& v : a["voronoi"]["per_particle"]["reduced_free_volume"]) omega.push_back(v.get<double>());
+  for (const json& v : a["voronoi"]["per_particle"]["omega"]) omega.push_back(v.get<double>());
   for (const json& v : a["voronoi"]["per_particle"]["omega_s_mean"]) omega_s.push_back(v.get<double>());
+  // omega_i = W_i / V_i - 1 from the cell volumes and radii; the particles' mean differs from the
+  // volume-weighted 1/phi - 1 for unequal sizes (the small particles' cells are relatively larger).
+  double omega_sum = 0;
+  for (std::size_t p = 0; p < packing.size(); ++p) omega_sum += volumes[p] / hardpack::ball_volume(3, packing.radii[p]) - 1;
+  const double omega_mean = a["voronoi"]["omega_mean"].get<double>();
+  CHECK(omega_mean == doctest::Approx(omega_sum / n).epsilon(1e-10));
+  const double omega_from_phi = 1 / packing.packing_fraction() - 1;
+  MESSAGE("mean omega " << omega_mean << ", 1/phi - 1 " << omega_from_phi);
+  CHECK(omega_mean > 1.05 * omega_from_phi);
+  CHECK(a["voronoi"]["volume_identity"]["relative_difference"].get<double>() == doctest::Approx(0).epsilon(1e-10));
   const auto [omega_s_mean, omega_s_error] = mean_and_standard_error(omega_s);
   CHECK(std::abs(omega_s_mean - mean_and_standard_error(omega).first) < 4 * omega_s_error);
 
@@ -470,7 +497,7 @@ TEST_CASE("bad input: exit 2 naming the problem; overlaps and small N warn and s
   CHECK(unknown.errors.find("voronio") != std::string::npos);
   for (const std::vector<std::string>& option : std::vector<std::vector<std::string>>{
            {"--triclinic-corners", "some"}, {"--triclinic-tolerance", "-0.1"}, {"--k-gamma-minimum", "least"},
-           {"--free-volume-directions", "0"}, {"--rattlers", "some"}}) {
+           {"--free-volume-directions", "0"}, {"--rattlers", "some"}, {"--zr-fit-range", "1"}}) {
     const hardpack::testing::CliOutcome rejected = run_cli(dir, {"analyze", cases[0].path, option[0], option[1]});
     CHECK(rejected.status == 2);
     CHECK(rejected.errors.find(option[0]) != std::string::npos);

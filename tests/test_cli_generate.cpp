@@ -171,7 +171,13 @@ TEST_CASE("a small 2D bidisperse scene: a complete packing file") {
   REQUIRE(metrics.contains("jamming_certificate"));
   const json& certificate = metrics.at("jamming_certificate");
   MESSAGE("certificate: " << certificate.at("verdict").get<std::string>());
-  if (!metrics.at("isostatic").at("isostatic").get<bool>()) CHECK_FALSE(certificate.at("jammed").get<bool>());
+  const json& isostatic = metrics.at("isostatic");
+  if (isostatic.at("backbone") == "hypostatic") CHECK_FALSE(certificate.at("jammed").get<bool>());
+  // The plain words follow the sign of the excess over d (N' - 1) + 1, counted here from the contacts.
+  const long excess = isostatic.at("backbone_contacts").get<long>() - (2 * (isostatic.at("backbone_particles").get<long>() - 1) + 1);
+  CHECK(isostatic.at("excess_contacts").get<long>() == excess);
+  CHECK(isostatic.at("backbone") == (excess > 0 ? "hyperstatic" : excess == 0 ? "isostatic" : "hypostatic"));
+  CHECK(isostatic.at("frictional_required").get<double>() == 1.5 * isostatic.at("backbone_particles").get<double>());
 
   // The scene as run re-parses to itself, and to the scene file's content.
   const hardpack::Scene as_run = hardpack::parse_scene(document.at("scene"));

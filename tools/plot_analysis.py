@@ -5,7 +5,8 @@ usage: plot_analysis.py ANALYSIS.json|- OUTPUT_DIR
 
 Reads the JSON written by `hardpack analyze` (from stdin with "-") and writes, for the sections it
 holds: contacts_P_z.png, radial_g.png, radial_Z.png (with the power-law fit), radial_g_z.png (g_z(Delta)
-and Z_g), order_P_q6.png (P(psi6) in 2D), voronoi_local_phi.png, voronoi_cell_volume.png (with the k-Gamma fit), voronoi_free_volume.png
+and Z_g), order_P_q6.png (P(psi6) in 2D), voronoi_local_phi.png, voronoi_omega.png (P(omega) and the mean over
+particles), voronoi_cell_volume.png (with the k-Gamma fit), voronoi_free_volume.png
 (P_>(omega^s), log scale) and triclinic_x.png (x_i against i with the line i/6).
 """
 import json
@@ -90,7 +91,15 @@ def plot_local_phi(section, axes):
     axes.stairs(np.nan_to_num(values(histogram["density"])), values(histogram["edges"]), fill=True)
     axes.set_xlabel("local packing fraction V_g / W")
     axes.set_ylabel("probability density")
-    axes.set_title(f"ω = {section['omega_global']:.5f} (1/φ − 1 = {section['omega_from_phi']:.5f})")
+
+
+def plot_omega(section, axes):
+    histogram = section["omega_histogram"]
+    axes.stairs(np.nan_to_num(values(histogram["density"])), values(histogram["edges"]), fill=True)
+    axes.axvline(section["omega_mean"], color="r", lw=0.8, label=f"mean over particles ω = {section['omega_mean']:.5f}")
+    axes.set_xlabel("reduced free volume ω = (W − V_g) / V_g")
+    axes.set_ylabel("P(ω)")
+    axes.legend(fontsize="small")
 
 
 def plot_cell_volume(section, axes):
@@ -117,8 +126,8 @@ def plot_free_volume(section, axes):
     axes.plot(omega[shown], survival[shown], "-")
     axes.set_yscale("log")
     axes.axvline(free_volume["mean"], color="r", ls="-", lw=0.8, label=f"mean ω^s = {free_volume['mean']:.5f}")
-    axes.axvline(free_volume["omega_from_phi"], color="grey", ls=":",
-                 label=f"1/φ − 1 = {free_volume['omega_from_phi']:.5f}")
+    axes.axvline(free_volume["omega_mean"], color="grey", ls=":",
+                 label=f"mean over particles ω = {free_volume['omega_mean']:.5f}")
     axes.set_xlabel("orientational free volume ω^s = (l/r)^d − 1")
     axes.set_ylabel("P_>(ω^s)")
     axes.set_title(f"{free_volume['directions']} directions per particle, seed {free_volume['seed']}", fontsize="small")
@@ -144,6 +153,7 @@ PLOTS = [
     ("radial", "g_z", "radial_g_z.png", plot_g_z),
     ("order", None, "order_P_q6.png", plot_order),
     ("voronoi", None, "voronoi_local_phi.png", plot_local_phi),
+    ("voronoi", "omega_histogram", "voronoi_omega.png", plot_omega),
     ("voronoi", "cell_volume_histogram", "voronoi_cell_volume.png", plot_cell_volume),
     ("voronoi", "orientational_free_volume", "voronoi_free_volume.png", plot_free_volume),
     ("triclinic", None, "triclinic_x.png", plot_triclinic),

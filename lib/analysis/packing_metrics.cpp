@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/backbone_count.hpp"
+
 namespace hardpack {
 
 double contact_tolerance_for_pressure(double reduced_pressure) {
@@ -18,13 +20,22 @@ std::optional<double> recorded_contact_tolerance(const nlohmann::json& document)
   return std::nullopt;
 }
 
+nlohmann::json isostaticity_to_json(const ContactNetwork& network, int dimension) {
+  const long excess = excess_contacts(network.backbone_contacts, network.isostatic_contacts);
+  return {{"backbone_particles", network.backbone_particles},
+          {"backbone_contacts", network.backbone_contacts},
+          {"required", network.isostatic_contacts},
+          {"excess_contacts", excess},
+          {"backbone", backbone_stability(network.backbone_particles, excess)},
+          {"frictional_required", frictional_isostatic_contacts(network.backbone_particles, dimension)}};
+}
+
 PackingReport report_packing(const Packing& packing, double gap_tolerance) {
   PackingReport report;
   report.network = compute_contact_network(packing, ContactNetworkOptions{gap_tolerance});
   const ContactNetwork& net = report.network;
   const auto finite_or_null = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   const int d = packing.dimension;
-  const long missing = static_cast<long>(net.isostatic_contacts) - static_cast<long>(net.backbone_contacts);
   report.metrics = {
       {"packing_fraction", packing.packing_fraction()},
       {"contact_tolerance", gap_tolerance},
@@ -34,13 +45,9 @@ PackingReport report_packing(const Packing& packing, double gap_tolerance) {
       {"coordination",
        {{"mean", net.mean_coordination},
         {"backbone", finite_or_null(net.backbone_coordination)},
-        {"isostatic_value", 2.0 * d}}},
-      {"isostatic",
-       {{"backbone_particles", net.backbone_particles},
-        {"contacts", net.backbone_contacts},
-        {"required", net.isostatic_contacts},
-        {"missing", missing},
-        {"isostatic", net.backbone_particles > 0 && missing <= 0}}}};
+        {"isostatic_value", 2.0 * d},
+        {"frictional_isostatic_value", d + 1.0}}},
+      {"isostatic", isostaticity_to_json(net, d)}};
   report.contacts = nlohmann::json::array();
   for (const Contact& c : net.contacts) report.contacts.push_back({c.i, c.j, c.gap});
   return report;

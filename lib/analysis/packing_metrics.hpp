@@ -25,6 +25,12 @@ struct PackingReport {
   ContactNetwork network;
 };
 
+// The "isostatic" object of packing metrics and analyze's contacts section (analysis/backbone_count.hpp):
+// backbone_particles N', backbone_contacts, required (d (N' - 1) + 1), excess_contacts (backbone
+// contacts - required), backbone ("hyperstatic", "isostatic", "hypostatic", "unjammed") and
+// frictional_required (N' (d + 1) / 2, the Z = d + 1 reference).
+nlohmann::json isostaticity_to_json(const ContactNetwork& network, int dimension);
+
 PackingReport report_packing(const Packing& packing, double gap_tolerance);
 
 }  // namespace hardpack

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "analysis/backbone_count.hpp"
 #include "analysis/packing_metrics.hpp"
 #include "enumeration/classify_packings.hpp"
 #include "io/packing_json.hpp"
@@ -16,12 +17,6 @@ namespace {
 
 nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
-// "unjammed" when every particle is a rattler; otherwise by the contacts missing from d (N' - 1) + 1.
-std::string stability_of(const PackingInvariants& inv, long missing) {
-  if (inv.backbone_particles == 0) return "unjammed";
-  return missing == 0 ? "isostatic" : missing > 0 ? "hypostatic" : "hyperstatic";
-}
-
 nlohmann::json class_to_json(std::size_t index, const std::vector<std::size_t>& members, const std::vector<TrialRecord>& records) {
   const TrialRecord& representative = records[members.front()];
   if (representative.packing.is_null())
@@ -29,7 +24,7 @@ nlohmann::json class_to_json(std::size_t index, const std::vector<std::size_t>& 
                              ", representative of a class, is missing: the shards were classified differently "
                              "(tolerance too close to the separations?)");
   const PackingInvariants& inv = representative.invariants;
-  const long missing = static_cast<long>(inv.isostatic_contacts) - static_cast<long>(inv.backbone_contacts);
+  const long missing = -excess_contacts(inv.backbone_contacts, inv.isostatic_contacts);
   return {{"index", index},
           {"count", members.size()},
           {"frequency", static_cast<double>(members.size()) / static_cast<double>(records.size())},
@@ -40,7 +35,7 @@ nlohmann::json class_to_json(std::size_t index, const std::vector<std::size_t>& 
           {"contacts", inv.backbone_contacts},
           {"isostatic_contacts", inv.isostatic_contacts},
           {"missing_contacts", missing},
-          {"stability", stability_of(inv, missing)},
+          {"stability", backbone_stability(inv.backbone_particles, -missing)},
           {"representative_trial", representative.index},
           {"representative", representative.packing}};
 }

@@ -162,10 +162,10 @@ SequentialLpJamming jam_by_sequential_lp(const Packing& start, const SequentialL
       apply_step(packing, step);
       factor *= step.radius_factor;
     }
-    if (step.growth < options.growth_tolerance) {
-      result.converged = true;
-      break;
-    }
+    result.total_growth = factor - 1;
+    result.converged = step.growth < options.growth_tolerance;
+    if (options.after_program) options.after_program(result);
+    if (result.converged) break;
     // A step inside its bound, or one the round-off undid, asks for a smaller bound.
     if (step.radius_factor <= 1 || step.largest_fraction < 0.5) bound = std::max(bound / 2, smallest_step * mean_diameter);
   }

@@ -19,6 +19,7 @@
 // the linearisation tight) or the round-off undid it, down to 1e-13 mean diameters. Rattlers move
 // freely within the bound, so in a packing with rattlers most steps reach it and D stays put.
 #include <cstddef>
+#include <functional>
 
 #include "core/packing.hpp"
 
@@ -28,10 +29,15 @@ namespace hardpack {
 // the nearest non-contacts of a random packing lie at ~1e-8 and beyond: this tolerance separates them.
 inline constexpr double sequential_lp_contact_tolerance = 1e-9;
 
+struct SequentialLpJamming;
+
 struct SequentialLpJammingOptions {
   double initial_step = 1e-2;        // D at the start, in mean diameters
   double growth_tolerance = 1e-14;   // stop once a program's optimal relative growth eps is below this
   int max_programs = 200;            // and in any case after this many programs
+  // Called after every program with the result so far (programs, last_growth, total_growth,
+  // converged), for progress lines.
+  std::function<void(const SequentialLpJamming&)> after_program;
 };
 
 struct SequentialLpJamming {

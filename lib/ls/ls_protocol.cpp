@@ -261,7 +261,13 @@ class LsRun {
     enter("linear_programming");
     if (control_.progress) control_.progress({"linear_programming", packing_fraction(state_.scale), state_.reduced_pressure,
                                               state_.collisions, state_.time});
-    SequentialLpJamming jammed = jam_by_sequential_lp(current_packing());
+    SequentialLpJammingOptions options;
+    if (control_.progress)
+      options.after_program = [&](const SequentialLpJamming& so_far) {
+        control_.progress({"linear_programming", packing_fraction(state_.scale * (1 + so_far.total_growth)),
+                           state_.reduced_pressure, state_.collisions, state_.time, so_far.programs, so_far.last_growth, so_far.converged});
+      };
+    SequentialLpJamming jammed = jam_by_sequential_lp(current_packing(), options);
     finish_programs_ = jammed.programs;
     finish_growth_ = jammed.total_growth;
     finish_converged_ = jammed.converged;

@@ -30,6 +30,11 @@ struct LsProgress {
   double reduced_pressure = 0;
   std::uint64_t collisions = 0;
   double time = 0;
+  // Stage "linear_programming": programs solved so far, the last one's relative growth eps (0
+  // before the first), and whether it converged (the finish's last report).
+  int finish_programs = 0;
+  double finish_growth = 0;
+  bool finish_converged = false;
 };
 
 // Everything a run needs to continue from a window boundary: the state is all there is, because the
@@ -61,7 +66,7 @@ nlohmann::json checkpoint_to_json(const LsCheckpoint& checkpoint);
 LsCheckpoint checkpoint_from_json(const nlohmann::json& state, const Scene& scene);
 
 struct LsControl {
-  std::function<void(const LsProgress&)> progress;   // called after every window
+  std::function<void(const LsProgress&)> progress;   // called after every window and every finish program
   const LsCheckpoint* resume = nullptr;
 };
 

@@ -137,6 +137,13 @@ JammingFinish default_jamming_finish(std::size_t count) {
 
 std::string jamming_finish_name(JammingFinish finish) { return std::string(name_of(finish, finish_names)); }
 
+double expected_ls_collisions(std::size_t count, const LsProtocol& ls) {
+  if (ls.growth_rate == 0) return 0;
+  const double decades = std::max(std::log10(ls.stop.reduced_pressure), 1.0);
+  const double estimate = static_cast<double>(count) * (45 / ls.growth_rate + 200) * decades / 12;
+  return ls.stop.collisions ? std::min(estimate, static_cast<double>(*ls.stop.collisions)) : estimate;
+}
+
 namespace {
 
 LsProtocol read_ls(const ObjectReader& reader, int dimension, std::size_t count) {
@@ -156,6 +163,12 @@ LsProtocol read_ls(const ObjectReader& reader, int dimension, std::size_t count)
   ls.finish = reader.name("finish", finish_names).value_or(default_jamming_finish(count));
 
   const bool nve = ls.growth_rate == 0;
+  if (!nve && expected_ls_collisions(count, ls) > max_expected_ls_collisions)
+    fail(reader.path_of("growth_rate"),
+         "too slow: the compression would take about " + format_bound(expected_ls_collisions(count, ls)) +
+             " collisions, more than " + format_bound(max_expected_ls_collisions) +
+             " (about 45 N / growth_rate; raise growth_rate or set stop.collisions)",
+         ls.growth_rate);
   if (nve && !ls.stop.time) throw ValidationError(reader.path_of("stop.time") + ": required when growth_rate is 0");
   if (!nve && ls.equilibration_time != 0)
     fail(reader.path_of("equilibration_time"), "must be 0 unless growth_rate is 0 (it equilibrates NVE runs)",

@@ -58,6 +58,17 @@ struct LsProtocol {
   JammingFinish finish = JammingFinish::linear_programming;
 };
 
+// The collisions an LS compression (growth_rate > 0) is expected to take to its stop: N (45/gamma +
+// 200) max(log10 p_stop, 1)/12, or stop.collisions if smaller. Measured (3D, N = 1000, p_stop =
+// 1e12, finish none): 612, 1696, 4686 collisions per particle at gamma = 0.1, 0.03, 0.01, which
+// 45/gamma + 200 fits within 6 %. Near jamming the collision rate grows as p while the time to
+// double p falls as 1/p, so each decade of pressure costs about the same: p_stop = 1e6 at gamma =
+// 0.03 took 755 per particle (estimate 848). 2D, N = 1000, gamma = 0.03: 1427 (estimate 1695).
+double expected_ls_collisions(std::size_t count, const LsProtocol& ls);
+// A scene whose expected_ls_collisions exceed this is refused (protocol.growth_rate): at ~1e7
+// collisions per second it would run for months.
+inline constexpr double max_expected_ls_collisions = 1e13;
+
 struct McProtocol {
   double initial_packing_fraction = 0.0;  // > 0: only sets the box (the length unit); 0: 0.5 in 2D, 0.3 in 3D
   std::uint64_t iterations = 10000;       // N_I

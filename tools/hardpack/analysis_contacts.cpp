@@ -3,6 +3,7 @@
 #include <numeric>
 
 #include "analysis/coordination_statistics.hpp"
+#include "analysis/packing_metrics.hpp"
 #include "analysis_report.hpp"
 
 namespace hardpack::cli {
@@ -13,13 +14,15 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
   const CoordinationStatistics s =
       compute_coordination_statistics(packing, network, {.size_classes = input.options.size_classes,
                                                          .rattlers = input.options.rattlers});
-  const long missing = static_cast<long>(network.isostatic_contacts) - static_cast<long>(network.backbone_contacts);
 
   std::vector<double> z(s.contact_distribution.size());
   std::iota(z.begin(), z.end(), 0.0);
   double class_sum = 0;  // sum_r n_r C(r) / N, which must give C back
   for (std::size_t k = 0; k < s.class_count.size(); ++k) class_sum += s.class_count[k] * s.class_coordination[k] / s.particles;
 
+  // Isostaticity is a property of the mechanical backbone: always with rattlers removed iteratively.
+  nlohmann::json isostatic = isostaticity_to_json(network, packing.dimension);
+  isostatic["rattler_rule"] = rattler_rule_name(RattlerRule::iterative);
   SectionReport report;
   report.summary = {
       {"contact_tolerance", network.gap_tolerance},
@@ -38,13 +41,7 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
       {"nu_star", s.backbone_packing_fraction},
       {"nu_r", s.rattler_packing_fraction},
       // Isostaticity is a property of the mechanical backbone: always with rattlers removed iteratively.
-      {"isostatic",
-       {{"rattler_rule", rattler_rule_name(RattlerRule::iterative)},
-        {"backbone_particles", network.backbone_particles},
-        {"backbone_contacts", network.backbone_contacts},
-        {"required", network.isostatic_contacts},
-        {"missing", missing},
-        {"isostatic", network.backbone_particles > 0 && missing <= 0}}},
+      {"isostatic", isostatic},
       {"P_z", {{"z", z}, {"all", s.contact_distribution}, {"backbone", s.backbone_contact_distribution}}},
       {"size_classes",
        {{"radius_lower", s.class_lower},

@@ -1,5 +1,5 @@
 // analyze, section "radial": g(r), the cumulative coordination Z(r) with its power-law fit
-// Z = Z_m + gamma (r/d - 1)^alpha on [d, 1.3 d] and its derivative dZ/dr, in contact distances
+// Z = Z_m + gamma (r/d - 1)^alpha on [d, X d] (--zr-fit-range, 1.3 by default) and its derivative dZ/dr, in contact distances
 // r / (r_i + r_j) (r / d for monodisperse packings); Hanifpour et al.'s modified radial distribution
 // g_z(Delta) and geometrical coordination Z_g = max g_z (their Eq. 7), in the mean diameter 2R.
 #include <algorithm>
@@ -26,10 +26,11 @@ SectionReport analyze_radial(const AnalysisInput& input) {
   options.distance = PairDistance::contact;
   options.range = std::min(input.options.rdf_range, limit);
   options.bins = input.options.rdf_bins;
+  options.fit_upper = input.options.zr_fit_upper;
   const RadialDistribution rdf = compute_radial_distribution(packing, options);
 
   SectionReport report;
-  if (std::isnan(rdf.fit.z_m)) report.skipped.push_back("Z(r) fit: fewer than 3 sample points in (d, 1.3 d]");
+  if (std::isnan(rdf.fit.z_m)) report.skipped.push_back("Z(r) fit: fewer than 3 sample points in (d, " + std::to_string(options.fit_upper) + " d]");
   const std::vector<double> upper(rdf.edges.begin() + 1, rdf.edges.end());
   report.summary = {
       {"distance_unit", "r / (r_i + r_j)"},
@@ -43,6 +44,7 @@ SectionReport analyze_radial(const AnalysisInput& input) {
       {"fit",
        {{"form", "Z_m + gamma (r/d - 1)^alpha"},
         {"range", {1.0, std::min(options.fit_upper, limit)}},
+        {"range_option", options.fit_upper},  // --zr-fit-range, before the cap at half the box
         {"Z_m", rdf.fit.z_m},
         {"gamma", rdf.fit.gamma},
         {"alpha", rdf.fit.alpha},

@@ -29,6 +29,7 @@ struct AnalyzeOptions {
   std::size_t size_classes = 10;
   double rdf_range = 5;           // g(r) up to this many contact distances (capped at half the box)
   std::size_t rdf_bins = 500;
+  double zr_fit_upper = 1.3;      // Z(r) power-law fit on [d, this d] (Hanifpour et al. Eq. 6: 1.3)
   std::size_t histogram_bins = 50;
   // k-Gamma fit's W_min: the smallest possible cell (equal radii), the sample's smallest cell, or a given value.
   enum class CellMinimum { smallest_possible, sample, given };

@@ -1,6 +1,8 @@
 // analyze, section "voronoi": radical (power) Voronoi cells. Per particle the cell volume W, local
-// packing fraction and reduced free volume omega = (W - V_g) / V_g and the number of faces; globally
-// omega from the mean cell volume, beside 1/phi - 1 which it must equal. The k-Gamma fit of the cell
+// packing fraction and reduced free volume omega = (W - V_g) / V_g and the number of faces; the
+// particles' mean omega and P(omega) (for unequal sizes the mean differs from 1/phi - 1, which is the
+// volume-weighted omega, equal to it by construction since the cells tile the box: reported as an
+// identity, a check of the tessellation's total volume). The k-Gamma fit of the cell
 // volumes (Aste and Di Matteo 2008) and the orientational free volume omega^s with its distribution
 // P_>(omega^s) (Song, Wang and Makse 2008).
 #include <algorithm>
@@ -102,8 +104,6 @@ json free_volume_report(const AnalysisInput& input, const VoronoiResult& cells, 
     finite += static_cast<std::size_t>(count);
   }
   const double standard_error = mean_and_standard_error(particle_means).second;
-  const double mean_cell_omega = mean_and_standard_error(cells.reduced_free_volume).first;
-  const double omega_from_phi = 1 / input.packing.packing_fraction() - 1;
 
   Table curve("orientational_free_volume");
   curve.add("omega_s", result.omega);
@@ -116,9 +116,8 @@ json free_volume_report(const AnalysisInput& input, const VoronoiResult& cells, 
           {"samples", finite},
           {"mean", result.mean},
           {"standard_error", standard_error},
-          // The sample mean estimates the mean over particles of omega_i; for equal radii that is 1/phi - 1.
-          {"mean_cell_omega", mean_cell_omega},
-          {"omega_from_phi", omega_from_phi},
+          // The sample mean estimates the particles' mean omega_i (the section's omega_mean).
+          {"omega_mean", mean_and_standard_error(cells.reduced_free_volume).first},
           {"P_greater", {{"omega_s", result.omega}, {"P", result.survival}}}};
 }
 
@@ -138,9 +137,12 @@ SectionReport analyze_voronoi(const AnalysisInput& input) {
   }
   const auto [lowest, highest] = std::minmax_element(cells.local_packing_fraction.begin(), cells.local_packing_fraction.end());
   const auto [smallest_cell, largest_cell] = std::minmax_element(cells.volume.begin(), cells.volume.end());
-  const double phi = packing.packing_fraction();
-  const double omega_from_phi = 1 / phi - 1;
+  const double omega_from_phi = 1 / packing.packing_fraction() - 1;
   const std::size_t bins = input.options.histogram_bins;
+  double omega_low = INFINITY, omega_high = -INFINITY;  // over the finite omega_i (hidden particles: NaN)
+  for (double omega : cells.reduced_free_volume)
+    if (std::isfinite(omega)) omega_low = std::min(omega_low, omega), omega_high = std::max(omega_high, omega);
+  const auto [omega_mean, omega_error] = mean_and_standard_error(cells.reduced_free_volume);
 
   SectionReport report;
   report.summary = {
@@ -148,9 +150,15 @@ SectionReport analyze_voronoi(const AnalysisInput& input) {
       {"total_cell_volume", cells.total_volume},
       {"box_volume", packing.box_volume()},
       {"mean_cell_volume", cells.total_volume / n},
-      {"omega_global", cells.mean_reduced_free_volume},
-      {"omega_from_phi", omega_from_phi},
-      {"omega_relative_difference", cells.mean_reduced_free_volume / omega_from_phi - 1},
+      {"omega_mean", omega_mean},
+      {"omega_mean_error", omega_error},
+      {"omega_histogram", histogram_json(cells.reduced_free_volume, omega_low, omega_high, bins)},
+      {"volume_identity",
+       {{"identity", "the cells tile the box, so sum (W - V_g) / sum V_g = 1/phi - 1 by construction: the "
+                     "difference measures the tessellation's volume round-off"},
+        {"omega_volume_weighted", cells.mean_reduced_free_volume},
+        {"omega_from_phi", omega_from_phi},
+        {"relative_difference", cells.mean_reduced_free_volume / omega_from_phi - 1}}},
       {"hidden_particles", hidden},
       {"mean_faces", total_faces / n},
       {"local_packing_fraction_histogram",
@@ -169,7 +177,7 @@ SectionReport analyze_voronoi(const AnalysisInput& input) {
   Table table("voronoi", true);
   table.add("cell_volume", cells.volume);
   table.add("local_packing_fraction", cells.local_packing_fraction);
-  table.add("reduced_free_volume", cells.reduced_free_volume);
+  table.add("omega", cells.reduced_free_volume);
   table.add("faces", faces);
   table.add("omega_s_mean", std::move(omega_s_means));
   report.tables.push_back(std::move(table));

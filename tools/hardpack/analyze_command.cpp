@@ -113,6 +113,10 @@ AnalyzeOptions parse(const Arguments& args) {
                .set = [&](const std::string& v) { o.rdf_range = number_value(v, {1, unbounded, true, false}); }});
   line.option({.name = "--rdf-bins", .value = "B", .help = "radial: bins of g(r)", .default_shown = std::to_string(o.rdf_bins),
                .set = [&](const std::string& v) { o.rdf_bins = static_cast<std::size_t>(integer_value(v, 10, 1000000)); }});
+  line.option({.name = "--zr-fit-range", .value = "X",
+               .help = "radial: the fit Z = Z_m + gamma (r/d - 1)^alpha on [d, X d] (> 1; Hanifpour et al. Eq. 6)",
+               .default_shown = shown(o.zr_fit_upper),
+               .set = [&](const std::string& v) { o.zr_fit_upper = number_value(v, {1, unbounded, true, false}); }});
   line.option({.name = "--k-gamma-minimum", .value = "cell|sample|W",
                .help = "voronoi: W_min of the k-Gamma fit: the smallest possible cell, the sample's smallest, or a volume",
                .default_shown = "cell",
@@ -149,7 +153,7 @@ AnalyzeOptions parse(const Arguments& args) {
   const std::pair<const char*, const char*> section_options[] = {
       {"--nearest", "order"}, {"--degrees", "order"}, {"--fcc-q6", "order"}, {"--hcp-q6", "order"},
       {"--q6-window", "order"}, {"--q4-window", "order"}, {"--size-classes", "contacts"}, {"--rdf-range", "radial"},
-      {"--rdf-bins", "radial"}, {"--k-gamma-minimum", "voronoi"}, {"--free-volume-directions", "voronoi"},
+      {"--rdf-bins", "radial"}, {"--zr-fit-range", "radial"}, {"--k-gamma-minimum", "voronoi"}, {"--free-volume-directions", "voronoi"},
       {"--free-volume-seed", "voronoi"}, {"--triclinic-corners", "triclinic"}, {"--triclinic-tolerance", "triclinic"}};
   for (const auto& [option, section] : section_options)
     if (line.given(option) && !selected(o, section))

@@ -193,6 +193,9 @@ int generate(const Arguments& args) {
   require_memory_for(scene_source + ": particles.count", scene.count, peak_bytes_per_particle);
   if (scene.protocol == Scene::ProtocolKind::mc) return generate_mc(scene, options);
 
+  if (!options.quiet && scene.ls.growth_rate > 0)
+    std::fprintf(stderr, "growth rate %.3g: about %.2g collisions expected to the stop\n", scene.ls.growth_rate,
+                 expected_ls_collisions(scene.count, scene.ls));
   const RunClock clock;
   ProgressLine line(options.quiet);
   std::uint64_t last_collisions = resume ? resume->collisions : 0;
@@ -200,14 +203,22 @@ int generate(const Arguments& args) {
   LsControl control;
   if (resume) control.resume = &*resume;
   control.progress = [&](const LsProgress& p) {
-    // The finish's programs report once, before they start: show that line whenever it comes.
-    if (options.quiet || (!line.due() && p.stage != "linear_programming")) return;
+    // The finish reports before its first program and after each; the first and the converged one
+    // are shown whenever they come.
+    const bool finish = p.stage == "linear_programming";
+    if (options.quiet || (!line.due() && !(finish && (p.finish_programs == 0 || p.finish_converged)))) return;
+    char text[256];
+    if (finish) {
+      std::snprintf(text, sizeof text, "linear_programming phi %.6f  programs %d  growth eps %.2e",
+                    p.packing_fraction, p.finish_programs, p.finish_growth);
+      line.show(text);
+      return;
+    }
     const auto now = std::chrono::steady_clock::now();
     const double seconds = std::chrono::duration<double>(now - last_time).count();
     const double rate = seconds > 0 ? static_cast<double>(p.collisions - last_collisions) / seconds : 0;
     last_collisions = p.collisions;
     last_time = now;
-    char text[256];
     std::snprintf(text, sizeof text, "%-11s phi %.6f  p %.3e (stop %.1e)  collisions %.4g  %.3g coll/s",
                   p.stage.c_str(), p.packing_fraction, p.reduced_pressure, scene.ls.stop.reduced_pressure,
                   static_cast<double>(p.collisions), rate);

@@ -1,5 +1,6 @@
 #pragma once
-// A progress line on stderr, at most once a second, rewritten in place on a terminal.
+// A progress line on stderr: on a terminal at most once a second, rewritten in place; otherwise (a
+// log file) one line at most every 5 seconds.
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -11,7 +12,9 @@ class ProgressLine {
  public:
   explicit ProgressLine(bool quiet) : quiet_(quiet), terminal_(::isatty(2) != 0) {}
 
-  bool due() const { return !quiet_ && std::chrono::steady_clock::now() - last_ >= std::chrono::seconds(1); }
+  bool due() const {
+    return !quiet_ && std::chrono::steady_clock::now() - last_ >= std::chrono::seconds(terminal_ ? 1 : 5);
+  }
 
   void show(const std::string& text) {
     last_ = std::chrono::steady_clock::now();
