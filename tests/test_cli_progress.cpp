@@ -53,7 +53,7 @@ TEST_CASE("enumerate: at most one progress line every 5 seconds, the summary; --
     "protocol": {"type": "ls", "stop": {"reduced_pressure": 1e8}}})";
   const auto start = std::chrono::steady_clock::now();
   const hardpack::testing::CliOutcome outcome =
-      run_cli(dir, {"enumerate", scene.string(), "--trials", "400", "--threads", "1", "-o", (dir / "result.json").string()}, 300);
+      run_cli(dir, {"enumerate", scene.string(), "--trials", "2500", "--threads", "1", "-o", (dir / "result.json").string()}, 300);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   CAPTURE(outcome.errors);
   REQUIRE(outcome.status == 0);
@@ -65,7 +65,9 @@ TEST_CASE("enumerate: at most one progress line every 5 seconds, the summary; --
     summary += line.find("distinct packings") != std::string::npos;
   }
   MESSAGE(progress << " progress lines in " << seconds << " s");
+  // About 10 s: the former once-a-second rule would print about 10 lines.
   CHECK(progress <= seconds / 5 + 1);
+  if (seconds > 6) CHECK(progress >= 1);
   CHECK(summary == 1);
 
   const hardpack::testing::CliOutcome quiet =

@@ -277,12 +277,15 @@ TEST_CASE("the same scene and seed give bit-identical packings; so do the calend
   }
 }
 
+// The progress reports windows, and the finish's programs after its first report: those are not windows.
+bool is_window(const LsProgress& p) { return !(p.stage == "linear_programming" && p.finish_programs > 0); }
+
 // Runs `scene` interrupted after `windows` windows, then resumes it from the checkpoint's JSON text.
 LsResult interrupted_and_resumed(const Scene& scene, std::uint64_t windows) {
   std::uint64_t seen = 0;
   LsControl control;
-  control.progress = [&](const LsProgress&) {
-    if (++seen == windows) hardpack::request_interrupt();
+  control.progress = [&](const LsProgress& p) {
+    if (is_window(p) && ++seen == windows) hardpack::request_interrupt();
   };
   const LsResult stopped = run_ls(scene, control);
   hardpack::clear_interrupt();
@@ -304,7 +307,9 @@ LsResult interrupted_and_resumed(const Scene& scene, std::uint64_t windows) {
 void check_resume(const Scene& scene) {
   std::vector<std::string> stages;
   LsControl control;
-  control.progress = [&](const LsProgress& p) { stages.push_back(p.stage); };
+  control.progress = [&](const LsProgress& p) {
+    if (is_window(p)) stages.push_back(p.stage);
+  };
   const LsResult whole = run_ls(scene, control);
   std::vector<std::uint64_t> interrupt_after{stages.size() - 1};
   for (std::size_t begin = 0, end = 0; begin < stages.size(); begin = end) {
