@@ -18,4 +18,10 @@ struct Packing {
   double mean_diameter() const;  // number mean of 2 r_i
 };
 
+// Multiplies every length (box, positions, radii) by scale, each rounded once: the unit conversion
+// of `convert --scale` and of a generated packing's length unit (io/output_units.hpp). A position
+// that rounds up to its scaled box length is the same periodic point as 0 and becomes 0. Exact, and exactly undone by 1 / scale, when scale is a power of two; else each
+// length is within 1/2 ulp of the exact product, and scale then 1 / scale returns it within 2 ulp.
+void scale_lengths(Packing& packing, double scale);
+
 }  // namespace hardpack

@@ -108,14 +108,4 @@ ImportedPacking packing_from_records(const std::vector<ParticleRecord>& records,
   return result;
 }
 
-void scale_lengths(Packing& packing, double scale) {
-  for (double& length : packing.box) length *= scale;
-  for (std::size_t k = 0; k < packing.positions.size(); ++k) {
-    double& coordinate = packing.positions[k];
-    coordinate *= scale;
-    if (coordinate == packing.box[k % packing.dimension]) coordinate = 0;
-  }
-  for (double& radius : packing.radii) radius *= scale;
-}
-
 }  // namespace hardpack

@@ -76,10 +76,4 @@ struct BoxBounds {
 ImportedPacking packing_from_records(const std::vector<ParticleRecord>& records, const BoxBounds& bounds,
                                      const std::string& path, const ReadOptions& options);
 
-// Multiplies every length (box, positions, radii) by scale, each rounded once: the unit conversion
-// of `convert --scale`. A position that rounds up to its scaled box length is the same periodic point
-// as 0 and becomes 0. Exact, and exactly undone by 1 / scale, when scale is a power of two; else each
-// length is within 1/2 ulp of the exact product, and scale then 1 / scale returns it within 2 ulp.
-void scale_lengths(Packing& packing, double scale);
-
 }  // namespace hardpack

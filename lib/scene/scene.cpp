@@ -44,6 +44,8 @@ constexpr std::pair<std::string_view, JammingFinish> finish_names[] = {
     {"linear_programming", JammingFinish::linear_programming},
     {"slow_compression", JammingFinish::slow_compression},
     {"none", JammingFinish::none}};
+constexpr std::pair<std::string_view, LengthUnit> length_unit_names[] = {
+    {"final_mean_diameter", LengthUnit::final_mean_diameter}, {"initial_mean_diameter", LengthUnit::initial_mean_diameter}};
 constexpr std::pair<std::string_view, QueueKind> queue_names[] = {{"calendar", QueueKind::calendar},
                                                                   {"heap", QueueKind::heap}};
 
@@ -196,6 +198,13 @@ EngineOptions read_engine(const ObjectReader& reader) {
   return engine;
 }
 
+OutputOptions read_output(const ObjectReader& reader) {
+  reader.allow_only({"length_unit"});
+  OutputOptions output;
+  output.length_unit = reader.name("length_unit", length_unit_names).value_or(output.length_unit);
+  return output;
+}
+
 json distribution_to_json(const SizeDistribution& distribution) {
   json out = {{"type", name_of(distribution.kind, distribution_names)}};
   switch (distribution.kind) {
@@ -253,7 +262,7 @@ std::vector<double> aspect_or_cube(const Scene& scene) {
 
 Scene parse_scene(const json& document) {
   const ObjectReader root(document, "");
-  root.allow_only({"dimension", "particles", "box", "protocol", "seed", "engine"});
+  root.allow_only({"dimension", "particles", "box", "protocol", "seed", "engine", "output"});
   Scene scene;
   const json& dimension = root.required("dimension");
   if (!dimension.is_number() || (dimension != 2 && dimension != 3)) fail("dimension", "must be 2 or 3", dimension);
@@ -272,6 +281,7 @@ Scene parse_scene(const json& document) {
   read_protocol(root.object_or_empty("protocol"), scene);
   scene.seed = root.integer("seed", 0).value_or(scene.seed);
   scene.engine = read_engine(root.object_or_empty("engine"));
+  scene.output = read_output(root.object_or_empty("output"));
   check_box_holds_growth(scene);
   return scene;
 }
@@ -291,8 +301,11 @@ json scene_to_json(const Scene& scene) {
           {"box", {{"periodic", true}, {"aspect", aspect_or_cube(scene)}}},
           {"protocol", protocol_to_json(scene)},
           {"seed", scene.seed},
-          {"engine", {{"queue", name_of(scene.engine.queue, queue_names)}, {"shell", scene.engine.shell}}}};
+          {"engine", {{"queue", name_of(scene.engine.queue, queue_names)}, {"shell", scene.engine.shell}}},
+          {"output", {{"length_unit", length_unit_name(scene.output.length_unit)}}}};
 }
+
+std::string length_unit_name(LengthUnit unit) { return std::string(name_of(unit, length_unit_names)); }
 
 std::vector<double> make_relative_radii(const Scene& scene) {
   const SizeDistribution& distribution = scene.distribution;

@@ -73,6 +73,17 @@ struct EngineOptions {
   double shell = 0.2;  // neighbour-list shell thickness, in initial mean diameters
 };
 
+// The length unit of a generated packing file (io/output_units.hpp); the engine, the protocols and
+// checkpoints always work in initial mean diameters. final_mean_diameter, the default, is the
+// number-mean diameter of the written packing: a jammed monodisperse packing has d = 1.
+enum class LengthUnit { final_mean_diameter, initial_mean_diameter };
+// The unit's name in scene and packing files: "final_mean_diameter", "initial_mean_diameter".
+std::string length_unit_name(LengthUnit unit);
+
+struct OutputOptions {
+  LengthUnit length_unit = LengthUnit::final_mean_diameter;
+};
+
 // The most particles a scene may have: the event engine's particle indices are 32-bit, with the
 // largest value reserved for "none".
 inline constexpr std::uint64_t max_particle_count = 4294967295;
@@ -88,6 +99,7 @@ struct Scene {
   McProtocol mc;
   std::uint64_t seed = 1;
   EngineOptions engine;
+  OutputOptions output;
 };
 
 // Parses and validates a scene. Throws ValidationError naming the key path, the value and what was

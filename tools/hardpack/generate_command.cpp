@@ -12,6 +12,7 @@
 #include "core/interrupt.hpp"
 #include "core/memory_limit.hpp"
 #include "io/output_claim.hpp"
+#include "io/output_units.hpp"
 #include "io/packing_json.hpp"
 #include "ls/ls_protocol.hpp"
 #include "mc/run_mc_growth.hpp"
@@ -68,7 +69,9 @@ struct RunClock {
   double wall() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); }
 };
 
-// The packing document (packing, scene as run, metrics, contacts, provenance), written atomically;
+// The packing document (packing in the scene's output.length_unit, scene as run, metrics, contacts,
+// provenance), written atomically. Metrics, contacts and the certificate are dimensionless and come
+// from the run's packing, so both units give them bit for bit;
 // returns the contact network for the summary line. `interrupted_during` names the phase of the run
 // an interrupt stopped (empty: the run finished). `timings` go to the provenance.
 // The certificate's factorisations cannot poll the interrupt (20 s at N = 1e4), so the finished
@@ -79,7 +82,7 @@ ContactNetwork write_packing(const GenerateOptions& options, const Scene& scene,
                              const std::string& interrupted_during, const RunClock& clock,
                              const nlohmann::json& timings = nlohmann::json::object()) {
   PackingReport report = report_packing(packing, contact_tolerance);
-  nlohmann::json document = packing_to_json(packing);
+  nlohmann::json document = packing_to_json_in_unit(packing, scene.output.length_unit);
   document["scene"] = scene_to_json(scene);
   report.metrics.update(run_metrics);
   nlohmann::json certify_seconds;
@@ -184,7 +187,7 @@ int generate(const Arguments& args) {
   if (!options.resume_path.empty()) {
     const nlohmann::json document = load_json(options.resume_path);
     resume = read_checkpoint(document, options.resume_path, scene);
-    if (!options.scene_path.empty() && scene_to_json(load_scene(options.scene_path)) != document.at("scene"))
+    if (!options.scene_path.empty() && scene_to_json(load_scene(options.scene_path)) != scene_to_json(scene))
       throw ValidationError(options.scene_path + ": differs from the scene of checkpoint " + options.resume_path);
   } else {
     scene = load_scene(options.scene_path);
