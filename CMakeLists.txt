@@ -36,6 +36,7 @@ endif()
 
 include(CTest)
 add_subdirectory(lib)
+add_subdirectory(bench)
 add_subdirectory(tools)
 
 if(BUILD_TESTING)

@@ -30,11 +30,6 @@ endforeach()
 if(TARGET test_voronoi_voropp)
   find_library(VOROPP_LIBRARY voro++ REQUIRED)
   target_link_libraries(test_voronoi_voropp PRIVATE ${VOROPP_LIBRARY})
-  # A benchmark, not a test (no add_test): ./bench_voronoi [N] [radius_ratio] [repeats]
-  add_executable(bench_voronoi bench_voronoi.cpp)
-  target_include_directories(bench_voronoi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(bench_voronoi PRIVATE hardpack_voronoi ${VOROPP_LIBRARY})
-  target_compile_definitions(bench_voronoi PRIVATE HARDPACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
 # The certificate tests certify packings made by the LS protocol, and the exact-jamming tests start from them.

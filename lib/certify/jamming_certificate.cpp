@@ -9,14 +9,11 @@
 #include <utility>
 
 #include "certify/sparse_lp.hpp"
+#include "core/cpu_time.hpp"
 #include "core/interrupt.hpp"
 
 namespace hardpack {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 

@@ -1,13 +1,10 @@
 #include "enumeration/enumeration_trials.hpp"
 
-#include <algorithm>
-#include <atomic>
-#include <exception>
 #include <mutex>
-#include <thread>
 
 #include "analysis/packing_metrics.hpp"
 #include "core/interrupt.hpp"
+#include "core/parallel_jobs.hpp"
 #include "core/random.hpp"
 #include "ls/ls_protocol.hpp"
 #include "mc/run_mc_growth.hpp"
@@ -46,32 +43,22 @@ std::vector<EnumerationTrial> run_enumeration_trials(const Scene& scene, const s
                                                      const std::function<void(std::size_t)>& trials_done) {
   std::vector<EnumerationTrial> trials(indices.size());
   std::vector<std::uint8_t> finished(indices.size(), 0);  // one writer per element
-  std::atomic<std::size_t> next{0};
   std::size_t done = 0;
-  std::exception_ptr failure;
-  std::mutex mutex;  // guards done, failure and the callback
-  const auto work = [&] {
-    for (std::size_t k; !interrupt_requested() && (k = next.fetch_add(1)) < indices.size();) {
-      try {
-        trials[k] = run_enumeration_trial(scene, indices[k]);
+  std::mutex mutex;  // guards done and the callback
+  run_parallel_jobs(
+      indices.size(), threads,
+      [&](std::size_t k) {
+        try {
+          trials[k] = run_enumeration_trial(scene, indices[k]);
+        } catch (const Interrupted&) {
+          return;  // the trial is dropped; the others stop at their next check
+        }
         finished[k] = 1;
         const std::lock_guard lock(mutex);
         ++done;
         if (trials_done) trials_done(done);
-      } catch (const Interrupted&) {
-        return;  // the trial is dropped; the others stop at their next check
-      } catch (...) {
-        const std::lock_guard lock(mutex);
-        if (!failure) failure = std::current_exception();
-        next.store(indices.size());
-      }
-    }
-  };
-  std::vector<std::jthread> pool;
-  for (unsigned t = 1; t < std::max(threads, 1u); ++t) pool.emplace_back(work);
-  work();
-  pool.clear();  // joins
-  if (failure) std::rethrow_exception(failure);
+      },
+      interrupt_requested);
   std::vector<EnumerationTrial> kept;
   kept.reserve(done);
   for (std::size_t k = 0; k < trials.size(); ++k)

@@ -18,7 +18,7 @@
 #include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
-#include "number_format.hpp"
+#include "core/number_format.hpp"
 #include "scene/scene.hpp"
 #include "voronoi/radical_voronoi.hpp"
 #include "voronoi/triclinic_cells.hpp"

@@ -1,17 +1,12 @@
 #pragma once
-// The "provenance" member of every output file, and process CPU time.
-#include <ctime>
+// The "provenance" member of every output file.
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-namespace hardpack::cli {
+#include "core/cpu_time.hpp"
 
-inline double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+namespace hardpack::cli {
 
 inline nlohmann::json provenance(const std::string& command, double wall_seconds, double cpu) {
   return {{"program", "hardpack"}, {"version", HARDPACK_VERSION}, {"git", HARDPACK_GIT},

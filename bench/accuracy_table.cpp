@@ -4,9 +4,9 @@
 #include <limits>
 #include <numeric>
 
-#include "number_format.hpp"
+#include "core/number_format.hpp"
 
-namespace hardpack::cli {
+namespace hardpack::bench {
 
 namespace {
 
@@ -69,4 +69,4 @@ std::string markdown(const SweepTable& table) {
   return text + "\n";
 }
 
-}  // namespace hardpack::cli
+}  // namespace hardpack::bench

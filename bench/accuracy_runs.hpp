@@ -1,24 +1,17 @@
 #pragma once
 // Runs of the accuracy benchmark: the scenes it sweeps, each LS or MC run measured with the CPU time of
-// the thread that ran it, and a small pool that runs independent runs side by side.
-#include <atomic>
+// the thread that ran it (independent runs go side by side, core/parallel_jobs.hpp).
 #include <cstdint>
-#include <exception>
 #include <functional>
 #include <map>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "analysis/contact_network.hpp"
 #include "core/packing.hpp"
 #include "scene/scene.hpp"
 
-namespace hardpack::cli {
-
-// CPU time of the calling thread (getrusage RUSAGE_THREAD): runs that share the machine in parallel
-// are each charged their own time.
-double thread_cpu_seconds();
+namespace hardpack::bench {
 
 struct RunTime {
   double cpu_seconds = 0;
@@ -62,30 +55,4 @@ class LsRunCache {
   std::map<std::string, LsRun> runs_;
 };
 
-// Calls job(k) for every k in [0, count) on up to `threads` threads; the results in order of k. An
-// exception in a job is rethrown here once every thread has stopped.
-template <class Result>
-std::vector<Result> run_jobs(std::size_t count, unsigned threads, const std::function<Result(std::size_t)>& job) {
-  std::vector<Result> results(count);
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::atomic<bool> failed{false};
-  auto work = [&] {
-    for (std::size_t k = next++; k < count && !failed; k = next++) {
-      try {
-        results[k] = job(k);
-      } catch (...) {
-        if (!failed.exchange(true)) failure = std::current_exception();
-      }
-    }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-  }
-  if (failure) std::rethrow_exception(failure);
-  return results;
-}
-
-}  // namespace hardpack::cli
+}  // namespace hardpack::bench

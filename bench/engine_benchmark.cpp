@@ -1,4 +1,4 @@
-// hardpack bench engine: the event engine's speed table (a benchmark, not a test). Every figure is
+// The engine benchmark (hardpack bench engine): the event engine's speed table (a benchmark, not a test). Every figure is
 // measured in this run, baselines included, so ratios hold on a machine whose speed drifts.
 #include <algorithm>
 #include <chrono>
@@ -10,18 +10,18 @@
 #include <sys/resource.h>
 #include <vector>
 
+#include "engine_benchmark.hpp"
+
 #include "analysis/packing_metrics.hpp"
-#include "command_line.hpp"
-#include "commands.hpp"
+#include "core/cpu_time.hpp"
+#include "core/number_format.hpp"
 #include "edmd/calendar_queue.hpp"
 #include "edmd/event_driven_md.hpp"
 #include "edmd/heap_queue.hpp"
 #include "ls/ls_protocol.hpp"
-#include "number_format.hpp"
-#include "provenance.hpp"
 #include "scene/scene.hpp"
 
-namespace hardpack::cli {
+namespace hardpack::bench {
 
 namespace {
 
@@ -136,13 +136,7 @@ void print_row(const std::string& name, const std::string& value, const std::str
 
 }  // namespace
 
-int bench_engine(const Arguments& args) {
-  bool quick = false, million = false;
-  CommandLine line("bench engine");
-  line.describe("A benchmark, not a test: every figure is measured in this run, baselines included. The table goes to stdout.");
-  line.option({.name = "--quick", .help = "smaller systems, one round", .set = set_to(quick, true)});
-  line.option({.name = "--large", .help = "also jam N = 1e6 (about 2 CPU hours, 1.2 GB at the peak)", .set = set_to(million, true)});
-  line.parse(args);
+void print_engine_benchmark(bool quick, bool million) {
   const double shell = EngineOptions{}.shell;
   const double per_particle = quick ? 10 : 50;
   std::printf("hardpack %s (%s) bench engine%s: 3D hard spheres, one thread, CPU time\n\n", HARDPACK_VERSION,
@@ -248,7 +242,6 @@ int bench_engine(const Arguments& args) {
                   format_number("%.3g", static_cast<double>(result.collisions) / seconds) + " coll/s");
   }
   print_row("peak resident memory of this process (MB)", format_number("%.0f", peak_rss_mb()), "");
-  return 0;
 }
 
-}  // namespace hardpack::cli
+}  // namespace hardpack::bench

@@ -9,7 +9,7 @@
 #include "accuracy_table.hpp"
 #include "core/packing.hpp"
 
-namespace hardpack::cli {
+namespace hardpack::bench {
 
 struct AccuracySettings {
   bool quick = false;
@@ -57,4 +57,4 @@ SweepTable sweep_voronoi_kernel(const SeededPackings& packings, unsigned threads
 // 1e-12 ... 1e-2: two tables, one row per setting, one column per tolerance.
 std::vector<SweepTable> sweep_contact_tolerance(const std::vector<SeededPackings>& settings);
 
-}  // namespace hardpack::cli
+}  // namespace hardpack::bench

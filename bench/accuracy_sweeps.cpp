@@ -6,10 +6,11 @@
 
 #include "accuracy_runs.hpp"
 #include "analysis/bond_order.hpp"
+#include "core/number_format.hpp"
+#include "core/parallel_jobs.hpp"
 #include "mc/run_mc_growth.hpp"
-#include "number_format.hpp"
 
-namespace hardpack::cli {
+namespace hardpack::bench {
 
 namespace {
 
@@ -205,7 +206,7 @@ SweepTable sweep_mc_iterations(const AccuracySettings& options, LsRunCache& cach
     double smallest_gap = 0;
   };
   const std::size_t seeds = options.seeds.size();
-  const std::vector<McRun> flat = run_jobs<McRun>(settings.size() * seeds, options.threads, [&](std::size_t job) {
+  const std::vector<McRun> flat = parallel_results<McRun>(settings.size() * seeds, options.threads, [&](std::size_t job) {
     const McSetting& s = settings[job / seeds];
     Scene scene = ls_scene(s.n, options.seeds[job % seeds], fast_growth_rate, JammingFinish::none, jammed_pressure);
     scene.protocol = Scene::ProtocolKind::mc;
@@ -282,4 +283,4 @@ EventQueueSweep sweep_event_queue(const AccuracySettings& options, LsRunCache& c
   return sweep;
 }
 
-}  // namespace hardpack::cli
+}  // namespace hardpack::bench

@@ -1,4 +1,4 @@
-// hardpack bench certify: what the jamming certificate costs, by linear algebra first (the rigidity
+// The certificate benchmark (hardpack bench certify): what the jamming certificate costs, by linear algebra first (the rigidity
 // factorisation, with the linear programs only where it cannot decide) against the linear programs
 // alone, on LS packings made in this run (the default finish, jammed; the same scene stopped at
 // p = 1e4, not jammed; without --quick, N = 1e4 at the reference codes' fast setting, hypostatic) and
@@ -11,18 +11,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "certify_benchmark.hpp"
+
 #include "analysis/packing_metrics.hpp"
 #include "certify/jamming_certificate.hpp"
-#include "command_line.hpp"
-#include "commands.hpp"
+#include "core/cpu_time.hpp"
+#include "core/number_format.hpp"
 #include "io/packing_json.hpp"
 #include "ls/ls_protocol.hpp"
 #include "markdown_rows.hpp"
-#include "number_format.hpp"
-#include "provenance.hpp"
 #include "scene/scene.hpp"
 
-namespace hardpack::cli {
+namespace hardpack::bench {
 
 namespace {
 
@@ -87,16 +87,7 @@ void print_certified(const std::string& name, const Packing& packing, double con
 
 }  // namespace
 
-int bench_certify(const Arguments& args) {
-  bool quick = false;
-  std::vector<std::string> files;
-  CommandLine line("bench certify");
-  line.describe("On LS packings made in this run and on the packing files given; the verdicts of both ways side by side "
-                "(Markdown on stdout). A benchmark, not a test.");
-  line.option({.name = "--quick", .help = "N = 250 instead of 1000, and no N = 1e4 packing", .set = set_to(quick, true)});
-  line.option({.name = "--packing", .value = "FILE", .help = "also certify this packing file", .repeatable = true,
-               .set = [&](const std::string& path) { files.push_back(path); }});
-  line.parse(args);
+void print_certify_benchmark(bool quick, const std::vector<std::string>& files) {
   double load[3] = {0, 0, 0};
   getloadavg(load, 3);
   std::printf("hardpack %s (%s) bench certify%s: the jamming certificate by linear algebra first and by the linear "
@@ -123,7 +114,6 @@ int bench_certify(const Arguments& args) {
               "half the displacement bound. By floppy_motion: random floppy motions of a network that is not rigid "
               "close no pair and move more than %.0f%% of the backbone. Otherwise the randomised program.\n",
               JammingCertificateOptions{}.rigidity.eigenvalue_tolerance, 100 * JammingCertificateOptions{}.max_unjammed_fraction);
-  return 0;
 }
 
-}  // namespace hardpack::cli
+}  // namespace hardpack::bench

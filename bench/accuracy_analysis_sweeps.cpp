@@ -5,9 +5,10 @@
 
 #include "accuracy_runs.hpp"
 #include "accuracy_sweeps.hpp"
+#include "core/parallel_jobs.hpp"
 #include "voronoi/radical_voronoi.hpp"
 
-namespace hardpack::cli {
+namespace hardpack::bench {
 
 namespace {
 
@@ -27,7 +28,7 @@ SweepTable sweep_voronoi_kernel(const SeededPackings& seeded, unsigned threads) 
     double largest_relative_difference = 0;
   };
   const std::vector<KernelComparison> comparisons =
-      run_jobs<KernelComparison>(seeded.packings.size(), threads, [&](std::size_t k) {
+      parallel_results<KernelComparison>(seeded.packings.size(), threads, [&](std::size_t k) {
         const Packing& packing = seeded.packings[k];
         RadicalVoronoi inexact({.kernel = VoronoiOptions::Kernel::inexact});
         RadicalVoronoi exact({.kernel = VoronoiOptions::Kernel::exact});
@@ -95,4 +96,4 @@ std::vector<SweepTable> sweep_contact_tolerance(const std::vector<SeededPackings
   return {coordination, rattlers};
 }
 
-}  // namespace hardpack::cli
+}  // namespace hardpack::bench

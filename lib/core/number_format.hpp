@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <string>
 
-namespace hardpack::cli {
+namespace hardpack {
 
 inline std::string format_number(const char* format, double x) {
   char text[64];
@@ -11,4 +11,4 @@ inline std::string format_number(const char* format, double x) {
   return text;
 }
 
-}  // namespace hardpack::cli
+}  // namespace hardpack

@@ -1,4 +1,4 @@
-// hardpack bench enumeration: how well and how fast an enumeration of 6 bidisperse disks (3 small,
+// The enumeration benchmark (hardpack bench enumeration): how well and how fast an enumeration of 6 bidisperse disks (3 small,
 // 3 large, ratio 1.4, periodic square) identifies its distinct packings, for MC growth against the
 // number of iterations and for LS against the stop pressure (a benchmark, not a test). The reference
 // is the LS enumeration at p = 1e12 with the slow-compression finish, classified with the default
@@ -14,19 +14,19 @@
 #include <string>
 #include <vector>
 
+#include "enumeration_benchmark.hpp"
+
 #include "analysis/contact_network.hpp"
-#include "command_line.hpp"
-#include "commands.hpp"
+#include "core/cpu_time.hpp"
+#include "core/number_format.hpp"
 #include "enumeration/classify_packings.hpp"
 #include "enumeration/enumeration_document.hpp"
 #include "enumeration/enumeration_trials.hpp"
-#include "mc/run_mc_growth.hpp"
 #include "markdown_rows.hpp"
-#include "number_format.hpp"
-#include "provenance.hpp"
+#include "mc/run_mc_growth.hpp"
 #include "scene/scene.hpp"
 
-namespace hardpack::cli {
+namespace hardpack::bench {
 
 namespace {
 
@@ -52,7 +52,7 @@ TimedTrials run_timed(const Scene& scene, std::uint64_t count, unsigned threads)
   TimedTrials timed;
   timed.trials = run_enumeration_trials(scene, indices, threads);
   timed.cpu_seconds = cpu_seconds() - cpu_start;
-  timed.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  timed.wall_seconds = seconds_since(wall_start);
   return timed;
 }
 
@@ -227,13 +227,7 @@ void throughput_table(const Scene& base, const TimedTrials& ls_one_thread, bool 
 
 }  // namespace
 
-int bench_enumeration(const Arguments& args) {
-  bool quick = false;
-  CommandLine line("bench enumeration");
-  line.describe("MC against the number of iterations, LS against the stop pressure, trials/s against the targets; "
-                "Markdown tables on stdout. A benchmark, not a test.");
-  line.option({.name = "--quick", .help = "fewer trials", .set = set_to(quick, true)});
-  line.parse(args);
+void print_enumeration_benchmark(bool quick) {
   double load[3] = {std::nan(""), std::nan(""), std::nan("")};
   getloadavg(load, 3);
   std::printf("hardpack %s (%s) bench enumeration%s: 6 bidisperse disks (3 + 3, ratio 1.4, periodic square); "
@@ -258,7 +252,6 @@ int bench_enumeration(const Arguments& args) {
                                     default_scene.ls.stop.reduced_pressure == reference_scene.ls.stop.reduced_pressure;
   throughput_table(default_scene, reference_is_default ? reference_run : run_timed(default_scene, reference_run.trials.size(), 1),
                    quick);
-  return 0;
 }
 
-}  // namespace hardpack::cli
+}  // namespace hardpack::bench

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace hardpack::cli {
+namespace hardpack::bench {
 
 inline void print_row(const std::vector<std::string>& cells) {
   std::string line = "|";
@@ -20,4 +20,4 @@ inline void print_header(const std::vector<std::string>& cells) {
   std::puts(rule.c_str());
 }
 
-}  // namespace hardpack::cli
+}  // namespace hardpack::bench

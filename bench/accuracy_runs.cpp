@@ -1,7 +1,5 @@
 #include "accuracy_runs.hpp"
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,23 +7,17 @@
 
 #include "analysis/packing_metrics.hpp"
 #include "analysis/pair_search.hpp"
+#include "core/cpu_time.hpp"
+#include "core/parallel_jobs.hpp"
 #include "ls/ls_protocol.hpp"
 
-namespace hardpack::cli {
-
-double thread_cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_THREAD, &usage);
-  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
+namespace hardpack::bench {
 
 RunTime time_of(const std::function<void()>& work) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = thread_cpu_seconds();
   work();
-  return {thread_cpu_seconds() - cpu_start,
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()};
+  return {thread_cpu_seconds() - cpu_start, seconds_since(wall_start)};
 }
 
 Scene ls_scene(std::size_t n, std::uint64_t seed, double growth_rate, JammingFinish finish, double stop_pressure) {
@@ -76,11 +68,11 @@ std::vector<LsRun> LsRunCache::runs(const std::vector<Scene>& scenes, const std:
     if (!runs_.contains(keys.back()) && !listed) missing.push_back(keys.size() - 1);
   }
   std::ranges::stable_sort(missing, std::greater<>{}, [&](std::size_t k) { return cost[k]; });
-  const std::vector<LsRun> made = run_jobs<LsRun>(missing.size(), threads, [&](std::size_t k) { return measure_ls(scenes[missing[k]]); });
+  const std::vector<LsRun> made = parallel_results<LsRun>(missing.size(), threads, [&](std::size_t k) { return measure_ls(scenes[missing[k]]); });
   for (std::size_t k = 0; k < missing.size(); ++k) runs_[keys[missing[k]]] = made[k];
   std::vector<LsRun> out;
   for (const std::string& key : keys) out.push_back(runs_.at(key));
   return out;
 }
 
-}  // namespace hardpack::cli
+}  // namespace hardpack::bench

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace hardpack::cli {
+namespace hardpack::bench {
 
 // Mean and standard error (sample standard deviation / sqrt(n)) over the seeds' values, in JSON as
 // {"mean", "standard_error", "values"}; NaN (null in JSON) where undefined: the standard error of one
@@ -42,4 +42,4 @@ nlohmann::json table_to_json(const SweepTable& table);
 
 std::string markdown(const SweepTable& table);
 
-}  // namespace hardpack::cli
+}  // namespace hardpack::bench

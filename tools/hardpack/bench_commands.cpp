@@ -1,0 +1,99 @@
+// hardpack bench engine|enumeration|accuracy|certify: the options, then the benchmark in bench/; bench
+// accuracy also writes its JSON report and plots.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+#include <stdexcept>
+#include <thread>
+
+#include "accuracy_benchmark.hpp"
+#include "certify_benchmark.hpp"
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "engine_benchmark.hpp"
+#include "enumeration_benchmark.hpp"
+#include "io/output_claim.hpp"
+#include "io/packing_json.hpp"
+#include "provenance.hpp"
+#include "python_scripts.hpp"
+
+namespace hardpack::cli {
+
+int bench_engine(const Arguments& args) {
+  bool quick = false, large = false;
+  CommandLine line("bench engine");
+  line.describe("A benchmark, not a test: every figure is measured in this run, baselines included. The table goes to stdout.");
+  line.option({.name = "--quick", .help = "smaller systems, one round", .set = set_to(quick, true)});
+  line.option({.name = "--large", .help = "also jam N = 1e6 (about 2 CPU hours, 1.2 GB at the peak)", .set = set_to(large, true)});
+  line.parse(args);
+  bench::print_engine_benchmark(quick, large);
+  return 0;
+}
+
+int bench_enumeration(const Arguments& args) {
+  bool quick = false;
+  CommandLine line("bench enumeration");
+  line.describe("MC against the number of iterations, LS against the stop pressure, trials/s against the targets; "
+                "Markdown tables on stdout. A benchmark, not a test.");
+  line.option({.name = "--quick", .help = "fewer trials", .set = set_to(quick, true)});
+  line.parse(args);
+  bench::print_enumeration_benchmark(quick);
+  return 0;
+}
+
+int bench_certify(const Arguments& args) {
+  bool quick = false;
+  std::vector<std::string> files;
+  CommandLine line("bench certify");
+  line.describe("On LS packings made in this run and on the packing files given; the verdicts of both ways side by side "
+                "(Markdown on stdout). A benchmark, not a test.");
+  line.option({.name = "--quick", .help = "N = 250 instead of 1000, and no N = 1e4 packing", .set = set_to(quick, true)});
+  line.option({.name = "--packing", .value = "FILE", .help = "also certify this packing file", .repeatable = true,
+               .set = [&](const std::string& path) { files.push_back(path); }});
+  line.parse(args);
+  bench::print_certify_benchmark(quick, files);
+  return 0;
+}
+
+int bench_accuracy(const Arguments& args) {
+  bench::AccuracySettings settings;
+  std::string output, plots;
+  settings.threads = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+  CommandLine line("bench accuracy");
+  line.describe("Sweeps of the LS stop pressure and growth rate, MC iterations, event queue, Voronoi kernel and contact "
+                "tolerance; Markdown tables on stdout as they finish. Exits 1 when the two event queues give different "
+                "packings.");
+  line.option({.name = "--quick", .help = "two seeds instead of three, and the sweeps' quick sizes", .set = set_to(settings.quick, true)});
+  line.option({.name = "--output", .alias = "-o", .value = "FILE", .help = "the JSON report", .set = store(output)});
+  line.option({.name = "--plots", .value = "DIR", .help = "PNG plots (needs python3-matplotlib)", .set = store(plots)});
+  line.option({.name = "--threads", .value = "T", .help = "worker threads",
+               .default_shown = "the cores, at most 2 (here " + std::to_string(settings.threads) + ")",
+               .set = [&](const std::string& v) { settings.threads = static_cast<unsigned>(integer_value(v, 1, 256)); }});
+  line.parse(args);
+  settings.seeds.resize(settings.quick ? 2 : 3);
+  std::iota(settings.seeds.begin(), settings.seeds.end(), 1);
+
+  const OutputClaim claim({}, {output}, {plots});
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = cpu_seconds();
+  bench::AccuracyReport result = bench::run_accuracy_benchmark(settings);
+  const double wall = seconds_since(wall_start), cpu = cpu_seconds() - cpu_start;
+  std::printf("total: %.1f s wall, %.1f s CPU\n", wall, cpu);
+  result.report["provenance"] = provenance("bench accuracy", wall, cpu);
+  if (!output.empty()) save_json(output, result.report);
+  if (!plots.empty()) {
+    const std::filesystem::path script = find_python_script("plot_accuracy.py", "HARDPACK_PLOT_ACCURACY");
+    std::filesystem::create_directories(plots);
+    if (run_python_script(script, result.report, {plots}) != 0)
+      throw std::runtime_error("the plotting script failed: " + python_interpreter() + " " + script.string());
+  }
+  if (!result.event_queues_identical) {
+    std::fprintf(stderr, "hardpack bench accuracy: the calendar and Boost.Heap queues gave different packings\n");
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace hardpack::cli
