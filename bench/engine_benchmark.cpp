@@ -1,7 +1,6 @@
 // The engine benchmark (hardpack bench engine): the event engine's speed table (a benchmark, not a test). Every figure is
 // measured in this run, baselines included, so ratios hold on a machine whose speed drifts.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <numeric>

@@ -1,5 +1,7 @@
 #include "core/cpu_time.hpp"
 
+#include <ctime>
+
 namespace hardpack {
 namespace {
 

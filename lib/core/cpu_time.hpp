@@ -1,7 +1,6 @@
 #pragma once
 // CPU and wall time, in seconds, for the timings that outputs and benchmarks report.
 #include <chrono>
-#include <ctime>
 
 namespace hardpack {
 
