@@ -25,23 +25,19 @@
 #include "support/brute_force_overlap.hpp"
 #include "support/lattices.hpp"
 #include "support/temporary_directory.hpp"
+#include "support/text_file.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 using hardpack::Packing;
 using hardpack::testing::TemporaryDirectory;
 
+using hardpack::testing::read_text;
+
 namespace {
 
 // Every run is bounded: a hang fails the test (status 124) instead of stalling the suite.
 constexpr int run_timeout_seconds = 120;
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 struct Outcome {
   int status = -1;

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include "support/temporary_directory.hpp"
+#include "support/text_file.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -30,6 +31,8 @@
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+using hardpack::testing::read_text;
+
 namespace {
 
 using hardpack::testing::TemporaryDirectory;
@@ -37,13 +40,6 @@ using hardpack::testing::TemporaryDirectory;
 const fs::path source_dir = HARDPACK_SOURCE_DIR;
 
 void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 json read_json(const fs::path& path) { return json::parse(read_text(path)); }
 

@@ -23,18 +23,14 @@
 #include "enumeration/enumeration_document.hpp"
 #include "interop/format_dispatch.hpp"
 #include "support/temporary_directory.hpp"
+#include "support/text_file.hpp"
 
 namespace fs = std::filesystem;
 using hardpack::testing::TemporaryDirectory;
 
-namespace {
+using hardpack::testing::read_text;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+namespace {
 
 struct Outcome {
   int status = -1;

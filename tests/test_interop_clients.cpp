@@ -33,10 +33,13 @@
 #include "support/jittered_crystal.hpp"
 #include "support/lattices.hpp"
 #include "support/temporary_directory.hpp"
+#include "support/text_file.hpp"
 
 namespace fs = std::filesystem;
 using hardpack::Packing;
 using hardpack::PackingFormat;
+
+using hardpack::testing::read_text;
 
 namespace {
 
@@ -51,13 +54,6 @@ std::optional<fs::path> find_program(const std::string& name) {
     if (fs::exists(candidate)) return candidate;
   }
   return std::nullopt;
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 int run_in(const fs::path& directory, const std::string& command) {

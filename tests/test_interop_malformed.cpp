@@ -22,22 +22,18 @@
 #include "interop/text_lines.hpp"
 #include "scene/scene.hpp"
 #include "support/temporary_directory.hpp"
+#include "support/text_file.hpp"
 
 namespace fs = std::filesystem;
 using hardpack::PackingFormat;
+
+using hardpack::testing::read_text;
 
 namespace {
 
 using hardpack::testing::TemporaryDirectory;
 
 void write_text(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string import_error(const fs::path& path, const hardpack::ReadOptions& options = {}) {
   try {

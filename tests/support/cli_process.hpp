@@ -11,15 +11,9 @@
 #include <vector>
 
 #include "support/temporary_directory.hpp"
+#include "support/text_file.hpp"
 
 namespace hardpack::testing {
-
-inline std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 struct CliOutcome {
   int status = -1;  // exit status; -1 when the process did not exit normally or was killed at the limit

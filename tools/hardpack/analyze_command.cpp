@@ -15,6 +15,7 @@
 #include "certify/jamming_certificate.hpp"
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "core/cpu_time.hpp"
 #include "core/interrupt.hpp"
 #include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
@@ -182,9 +183,6 @@ bool selected(const AnalyzeOptions& options, const std::string& name) {
   return options.only.empty() || std::find(options.only.begin(), options.only.end(), name) != options.only.end();
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 bool tessellation_needed(const AnalyzeOptions& options) {
   return std::any_of(std::begin(tessellation_users), std::end(tessellation_users),
