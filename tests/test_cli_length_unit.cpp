@@ -134,3 +134,32 @@ TEST_CASE("bad output.length_unit: exit 2 naming the key, no output") {
     CHECK_FALSE(fs::exists(dir / "out.json"));
   }
 }
+
+TEST_CASE("enumerate writes its representatives in the scene's unit; the classes do not depend on it") {
+  const TemporaryDirectory dir("hardpack-length-unit-test");
+  const std::string scene_text = R"("dimension": 2, "seed": 3,
+    "particles": {"count": 6, "distribution": {"type": "bidisperse", "ratio": 1.4}},
+    "protocol": {"type": "ls", "stop": {"reduced_pressure": 1e8}})";
+  write_text(dir / "final.scene.json", "{" + scene_text + "}");
+  write_text(dir / "initial.scene.json", "{" + scene_text + R"(, "output": {"length_unit": "initial_mean_diameter"}})");
+  for (const char* name : {"final", "initial"}) {
+    const auto outcome = run_cli(dir, {"enumerate", (dir / (std::string(name) + ".scene.json")).string(), "--trials", "12",
+                                       "-o", (dir / (std::string(name) + ".json")).string(), "--quiet"}, 300);
+    INFO(outcome.errors);
+    REQUIRE(outcome.status == 0);
+  }
+  const json final_result = read_json(dir / "final.json"), initial_result = read_json(dir / "initial.json");
+  REQUIRE(final_result["classes"].size() == initial_result["classes"].size());
+  for (std::size_t c = 0; c < final_result["classes"].size(); ++c) {
+    const json& f = final_result["classes"][c];
+    const json& i = initial_result["classes"][c];
+    CHECK(f["packing_fraction"] == i["packing_fraction"]);
+    CHECK(f["count"] == i["count"]);
+    const hardpack::Packing final_packing = hardpack::packing_from_json(f["representative"]);
+    const hardpack::Packing initial_packing = hardpack::packing_from_json(i["representative"]);
+    CHECK(mean_diameter(final_packing) == doctest::Approx(1.0).epsilon(1e-14));
+    CHECK(f["representative"]["units"]["length"] == "final_mean_diameter");
+    const double back = f["representative"]["units"]["to_initial_mean_diameter"];
+    CHECK(back == doctest::Approx(mean_diameter(initial_packing)).epsilon(1e-14));
+  }
+}

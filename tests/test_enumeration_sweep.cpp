@@ -97,7 +97,7 @@ EnumerationRun sweep(const Scene& scene, std::uint64_t trials, unsigned threads)
   for (std::uint64_t k = 0; k < trials; ++k) indices[k] = k;
   EnumerationRun run{scene, trials, default_enumeration_tolerance(scene), {}};
   for (const EnumerationTrial& t : run_enumeration_trials(scene, indices, threads))
-    run.records.push_back({t.index, t.invariants, trial_packing_document(t)});
+    run.records.push_back({t.index, t.invariants, trial_packing_document(t, scene.output.length_unit)});
   return run;
 }
 

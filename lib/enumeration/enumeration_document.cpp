@@ -9,6 +9,7 @@
 #include "analysis/backbone_count.hpp"
 #include "analysis/packing_metrics.hpp"
 #include "enumeration/classify_packings.hpp"
+#include "io/output_units.hpp"
 #include "io/packing_json.hpp"
 
 namespace hardpack {
@@ -44,9 +45,9 @@ nlohmann::json class_to_json(std::size_t index, const std::vector<std::size_t>& 
 
 double default_enumeration_tolerance(const Scene& scene) { return scene.protocol == Scene::ProtocolKind::mc ? 1e-3 : 1e-6; }
 
-nlohmann::json trial_packing_document(const EnumerationTrial& trial) {
+nlohmann::json trial_packing_document(const EnumerationTrial& trial, LengthUnit unit) {
   const PackingReport report = report_packing(trial.packing, trial.contact_tolerance);
-  nlohmann::json document = packing_to_json(trial.packing);
+  nlohmann::json document = packing_to_json_in_unit(trial.packing, unit);
   document["metrics"] = report.metrics;
   document["contacts"] = report.contacts;
   return document;

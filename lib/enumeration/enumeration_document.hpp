@@ -27,8 +27,9 @@ struct TrialRecord {
   nlohmann::json packing;  // packing document with metrics and contacts; may be null except for representatives
 };
 
-// The packing document of a trial: packing_to_json, "metrics" and "contacts" (report_packing).
-nlohmann::json trial_packing_document(const EnumerationTrial& trial);
+// The packing document of a trial: its packing in the scene's output.length_unit (io/output_units.hpp),
+// "metrics" and "contacts" (report_packing; dimensionless). The invariants keep their own unit.
+nlohmann::json trial_packing_document(const EnumerationTrial& trial, LengthUnit unit);
 
 struct EnumerationRun {
   Scene scene;

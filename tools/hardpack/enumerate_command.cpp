@@ -105,7 +105,7 @@ nlohmann::json run_trials(const EnumerateOptions& options, const Scene& scene, c
   line.done();
 
   EnumerationRun run{scene, options.trials, tolerance_of(options, scene), {}};
-  for (const EnumerationTrial& t : trials) run.records.push_back({t.index, t.invariants, trial_packing_document(t)});
+  for (const EnumerationTrial& t : trials) run.records.push_back({t.index, t.invariants, trial_packing_document(t, scene.output.length_unit)});
   nlohmann::json document = enumeration_document(run);
   if (shard_count > 1) document["shard"] = {{"index", shard_index}, {"count", shard_count}};
   // Interrupted: the finished trials only, listed by index in trial_invariants.
