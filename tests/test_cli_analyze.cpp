@@ -62,6 +62,16 @@ json analyze(const TemporaryDirectory& dir, const fs::path& packing, std::vector
   return json::parse(read_text(output));
 }
 
+// The packing `hardpack generate` makes of the scene (JSON text), as dir/packing.json.
+fs::path generated_packing(const TemporaryDirectory& dir, const std::string& scene_text) {
+  const fs::path scene = dir / "scene.json", packing = dir / "packing.json";
+  std::ofstream(scene) << scene_text;
+  const hardpack::testing::CliOutcome generated = run_cli(dir, {"generate", scene.string(), "-o", packing.string(), "--quiet"});
+  CAPTURE(generated.errors);
+  REQUIRE(generated.status == 0);
+  return packing;
+}
+
 // Independent contact network: all pairs through the nearest image, then rattlers (fewer than d + 1
 // contacts) counted once (Göncü et al.: every contact of the others counts), or removed until none
 // is left (only contacts among the others count). Per particle, its counted contacts (0: rattler).
@@ -284,13 +294,8 @@ TEST_CASE("triangular disks: 6 contacts, psi6 = 1, omega = 1/phi - 1 with phi = 
 
 TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V against an O(N^2) count") {
   const TemporaryDirectory dir("hardpack-analyze-test");
-  const fs::path scene = dir / "scene.json";
-  std::ofstream(scene) << R"({"dimension": 3, "particles": {"count": 300, "distribution": {"type": "bidisperse"}},
-    "protocol": {"type": "ls", "growth_rate": 0.03, "stop": {"reduced_pressure": 1e9}, "finish": "none"}, "seed": 3})";
-  const fs::path packing_path = dir / "packing.json";
-  const hardpack::testing::CliOutcome generated = run_cli(dir, {"generate", scene.string(), "-o", packing_path.string(), "--quiet"});
-  CAPTURE(generated.errors);
-  REQUIRE(generated.status == 0);
+  const fs::path packing_path = generated_packing(dir, R"({"dimension": 3, "particles": {"count": 300, "distribution": {"type": "bidisperse"}},
+    "protocol": {"type": "ls", "growth_rate": 0.03, "stop": {"reduced_pressure": 1e9}, "finish": "none"}, "seed": 3})");
   const Packing packing = hardpack::load_packing(packing_path.string());
   const json a = analyze(dir, packing_path, {"--per-particle", "--rattlers", "iterative"});
   const double tolerance = a["tolerances"]["contact_gap"];
@@ -419,13 +424,8 @@ TEST_CASE("jammed bidisperse spheres: C(r) sums back to C, contacts and F_V agai
 
 TEST_CASE("a jammed monodisperse LS packing: Z_g within 15 % of Hanifpour et al.'s 1.1 * 2 sqrt(3) phi / (1 - phi)") {
   const TemporaryDirectory dir("hardpack-analyze-test");
-  const fs::path scene = dir / "scene.json";
-  std::ofstream(scene) << R"({"dimension": 3, "particles": {"count": 500},
-    "protocol": {"type": "ls", "growth_rate": 0.01, "stop": {"reduced_pressure": 1e9}, "finish": "none"}, "seed": 4})";
-  const fs::path packing_path = dir / "packing.json";
-  const hardpack::testing::CliOutcome generated = run_cli(dir, {"generate", scene.string(), "-o", packing_path.string(), "--quiet"});
-  CAPTURE(generated.errors);
-  REQUIRE(generated.status == 0);
+  const fs::path packing_path = generated_packing(dir, R"({"dimension": 3, "particles": {"count": 500},
+    "protocol": {"type": "ls", "growth_rate": 0.01, "stop": {"reduced_pressure": 1e9}, "finish": "none"}, "seed": 4})");
   const json a = analyze(dir, packing_path, {"--only", "radial"});
   const double phi = a["packing_fraction"], z_g = a["radial"]["Z_g"];
   MESSAGE("phi " << phi << ": Z_g " << z_g << " at Delta " << a["radial"]["Delta_g"].get<double>());
@@ -532,11 +532,8 @@ TEST_CASE("bad input: exit 2 naming the problem; overlaps and small N warn and s
 
 TEST_CASE("crystal detection: the joint q4-q6-w4 criterion does not find hcp in a jammed amorphous packing") {
   const TemporaryDirectory dir("hardpack-analyze-test");
-  const fs::path scene = dir / "scene.json";
-  std::ofstream(scene) << R"({"dimension": 3, "particles": {"count": 1000},
-    "protocol": {"type": "ls", "growth_rate": 0.03, "stop": {"reduced_pressure": 1e6}, "finish": "none"}, "seed": 3})";
-  const fs::path packing = dir / "packing.json";
-  REQUIRE(run_cli(dir, {"generate", scene.string(), "-o", packing.string(), "--quiet"}).status == 0);
+  const fs::path packing = generated_packing(dir, R"({"dimension": 3, "particles": {"count": 1000},
+    "protocol": {"type": "ls", "growth_rate": 0.03, "stop": {"reduced_pressure": 1e6}, "finish": "none"}, "seed": 3})");
   const json order = analyze(dir, packing, {"--only", "order"})["order"]["nearest"];
   // Rapidly compressed (gamma = 0.03): amorphous, Q6 of a glass. The q6 window alone counts a few per
   // cent of its particles hcp-like (their q6 lies near 0.48 by chance); with q4 and w4 as well, a

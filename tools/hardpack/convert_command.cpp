@@ -18,7 +18,7 @@ namespace {
 
 struct ConvertOptions {
   std::string input, output;
-  std::optional<PackingFormat> from, to;
+  std::optional<PackingFormat> from, to;  // as given; parse() resolves them from the file names
   ConversionRequest request;
   double overlap_tolerance = 1e-6;
   double density = 1.0;
@@ -70,9 +70,9 @@ ConvertOptions parse(const Arguments& args) {
                  o.request.contact_forces = true;
                }});
   line.parse(args);
-  const PackingFormat from = o.from ? *o.from : packing_format_of_path(o.input);
-  const PackingFormat to = o.to ? *o.to : packing_format_of_path(o.output);
-  check_options_apply(from, to, o.request);
+  o.from = o.from ? *o.from : packing_format_of_path(o.input);
+  o.to = o.to ? *o.to : packing_format_of_path(o.output);
+  check_options_apply(*o.from, *o.to, o.request);
   return o;
 }
 
@@ -83,8 +83,7 @@ int convert(const Arguments& args) {
   const double cpu_start = cpu_seconds();
   const ConvertOptions o = parse(args);
   const OutputClaim claim({o.input, o.contact_forces}, {o.output});
-  const PackingFormat from = o.from ? *o.from : packing_format_of_path(o.input);
-  const PackingFormat to = o.to ? *o.to : packing_format_of_path(o.output);
+  const PackingFormat from = *o.from, to = *o.to;  // resolved by parse()
   const ImportedPacking imported = import_packing(o.input, from, o.request.read);
   for (const std::string& warning : imported.warnings) std::fprintf(stderr, "hardpack convert: warning: %s\n", warning.c_str());
   check_no_overlaps(imported, o.input, o.overlap_tolerance);
