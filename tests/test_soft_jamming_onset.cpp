@@ -9,7 +9,9 @@
 
 #include "analysis/backbone_count.hpp"
 #include "certify/jamming_certificate.hpp"
+#include "core/contact_tolerances.hpp"
 #include "soft/jamming_onset.hpp"
+#include "soft/shrunk_to_contact.hpp"
 #include "support/lattices.hpp"
 
 using namespace hardpack;
@@ -47,23 +49,13 @@ void check_onset(const JammingOnset& onset, double threshold) {
   CHECK(std::abs(excess) <= 1);
 }
 
-// The onset packing with every radius scaled so that its deepest overlap just closes: a hard-sphere
-// packing whose former overlaps are gaps of at most ~1e-8.
-Packing shrunk_to_contact(const JammingOnset& onset) {
-  Packing hard = onset.packing;
-  double deepest = 0;
-  for (const Contact& c : onset.network.contacts) deepest = std::min(deepest, c.gap);
-  for (double& r : hard.radii) r *= (1 + deepest) * (1 - 1e-15);
-  return hard;
-}
-
 void check_certified(const JammingOnset& onset) {
   JammingCertificateOptions options;
-  options.contact_tolerance = 1e-6;  // the closed overlaps (<= ~1e-8) are contacts, the next pairs far off
+  options.contact_tolerance = shrunk_soft_contact_tolerance;
   // The default bound, 1e-6, is for LS packings with gaps <= 1e-9; these gaps reach ~1e-8 and the
   // network's levers amplify them near onset: ask whether a particle can move by 1e-3 instead.
   options.collective.displacement_bound = 1e-3;
-  const JammingCertificate certificate = certify_jamming(shrunk_to_contact(onset), options);
+  const JammingCertificate certificate = certify_jamming(shrunk_to_contact(onset.packing), options);
   MESSAGE("certificate: " << certificate.verdict_text << " (" << certificate.reason << "), by " << certificate.collective_method);
   CHECK(certificate.verdict == JammingVerdict::jammed);
   CHECK(certificate.network.backbone_contacts == onset.network.backbone_contacts);

@@ -19,6 +19,11 @@ inline constexpr double default_contact_tolerance = sequential_lp_contact_tolera
 // number of iterations (mc/run_mc_growth.hpp).
 inline constexpr double mc_contact_tolerance = 1e-4;
 
+// A soft packing at its jamming onset shrunk to contact (soft/shrunk_to_contact.hpp): the former
+// overlaps, ~1e-8 of sigma (harmonic) or ~4e-7 (Hertzian) at V/N = 1e-16, become gaps below this,
+// and the next pairs of a random packing lie far beyond it.
+inline constexpr double shrunk_soft_contact_tolerance = 1e-6;
+
 // From the reduced pressure of an LS compression: in a packing equilibrated at pressure p the gaps
 // of force-bearing pairs are ~ 1/p (free-volume theory, p ~ d / gap), so 1e3/p takes them all while
 // pairs outside the network, whose gaps stay finite as p diverges, are left out. Bounded to

@@ -17,7 +17,7 @@
 namespace hardpack {
 
 // Default tolerance on invariant_distance: 1e-6 for LS (6 disks at p = 1e12: spread within a class
-// 2e-10, gap between classes 0.2), 1e-3 for MC, whose packings after 1e4-1e5 iterations are not yet
+// 2e-10, gap between classes 0.2) and soft (onsets shrunk to contact: gaps ~1e-8), 1e-3 for MC, whose packings after 1e4-1e5 iterations are not yet
 // jammed (spread ~1e-3): the reported separations say whether a run resolves its classes.
 double default_enumeration_tolerance(const Scene& scene);
 

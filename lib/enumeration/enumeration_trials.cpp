@@ -4,16 +4,17 @@
 #include <variant>
 
 #include "analysis/packing_metrics.hpp"
+#include "core/contact_tolerances.hpp"
 #include "core/interrupt.hpp"
 #include "core/parallel_jobs.hpp"
 #include "protocols/make_packing.hpp"
+#include "soft/shrunk_to_contact.hpp"
 
 namespace hardpack {
 
 void validate_enumeration_scene(const Scene& scene) {
-  if (scene.protocol == Scene::ProtocolKind::nve || scene.protocol == Scene::ProtocolKind::soft)
-    throw ValidationError(std::string("protocol.type: enumeration needs a hard-particle protocol that jams (\"ls\" or \"mc\"), got \"") +
-                          (scene.protocol == Scene::ProtocolKind::nve ? "nve" : "soft") + "\"");
+  if (scene.protocol == Scene::ProtocolKind::nve)
+    throw ValidationError("protocol.type: enumeration needs a protocol that jams (\"ls\", \"mc\" or \"soft\"), got \"nve\"");
   if (scene.count < enumeration_min_particles || scene.count > enumeration_max_particles)
     throw ValidationError("particles.count: enumeration needs " + std::to_string(enumeration_min_particles) + " to " +
                           std::to_string(enumeration_max_particles) + " particles, got " + std::to_string(scene.count));
@@ -24,8 +25,14 @@ EnumerationTrial run_enumeration_trial(const Scene& scene, std::uint64_t index) 
   trial.index = index;
   PackingRun run = make_packing(scene, {.trial = index});
   if (!run.interrupted_during.empty()) throw Interrupted("an enumeration trial");
-  trial.contact_tolerance = run.contact_tolerance();
-  trial.packing = std::visit([](auto& result) { return std::move(result.packing); }, run.result);
+  if (const auto* soft = std::get_if<SoftResult>(&run.result)) {
+    // Classified as the hard-sphere packing it touches, so that its classes compare with LS and MC's.
+    trial.packing = soft::shrunk_to_contact(soft->packing);
+    trial.contact_tolerance = shrunk_soft_contact_tolerance;
+  } else {
+    trial.contact_tolerance = run.contact_tolerance();
+    trial.packing = std::visit([](auto& result) { return std::move(result.packing); }, run.result);
+  }
   const ContactNetwork network = compute_contact_network(trial.packing, ContactNetworkOptions{trial.contact_tolerance});
   trial.invariants = compute_packing_invariants(trial.packing, network);
   return trial;

@@ -59,6 +59,7 @@ PackingRun soft_run(const Scene& scene, const ProtocolHooks& hooks) {
                   {{"unjammed_packing_fraction", result.unjammed_packing_fraction},
                    {"jammed_packing_fraction", result.jammed_packing_fraction},
                    {"energy_per_particle", result.energy_per_particle},
+                   {"within_energy_window", result.within_energy_window},
                    {"pressure", result.pressure},
                    {"minimisations", result.minimisations},
                    {"fire_iterations", result.iterations}}}};

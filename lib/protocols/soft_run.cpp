@@ -34,6 +34,7 @@ SoftResult run_soft(const Scene& scene, std::uint64_t trial_index,
   result.unjammed_packing_fraction = onset.unjammed_packing_fraction;
   result.jammed_packing_fraction = onset.jammed_packing_fraction;
   result.energy_per_particle = onset.energy_per_particle;
+  result.within_energy_window = onset.within_energy_window;
   result.pressure = onset.pressure * std::pow(onset.packing.mean_diameter(), scene.dimension);
   result.minimisations = onset.steps.size();
   result.iterations = onset.iterations;

@@ -16,6 +16,7 @@ struct SoftResult {
   double unjammed_packing_fraction = 0, jammed_packing_fraction = 0;  // the bracket
   double energy_per_particle = 0;  // in epsilon
   double pressure = 0;             // virial, in epsilon / <sigma>^d of the packing
+  bool within_energy_window = false;  // soft::JammingOnset::within_energy_window
   std::size_t minimisations = 0, iterations = 0;
   double seconds = 0;
 };

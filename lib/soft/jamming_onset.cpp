@@ -149,6 +149,7 @@ JammingOnset find_jamming_onset(const Packing& start, const SoftPotential& poten
   onset.jammed_packing_fraction = high;
   onset.energy_per_particle = jammed_step.minimisation.energy_per_particle;
   onset.pressure = jammed_step.minimisation.pressure;
+  onset.within_energy_window = onset.energy_per_particle < 2 * options.energy_threshold;
   ContactNetworkOptions overlapping;
   overlapping.gap_tolerance = 0;
   onset.network = compute_contact_network(onset.packing, overlapping);

@@ -47,6 +47,10 @@ struct JammingOnset {
   double jammed_packing_fraction = 0;   // ... jammed here (packing's phi)
   double energy_per_particle = 0;       // of packing, in epsilon
   double pressure = 0;                  // of packing
+  // The jammed end's V/N is below twice the threshold (O'Hern et al.'s window). False when the
+  // bracket closed first: the state jumps from a finite energy to zero within relative_bracket (its
+  // minimum disappears on decompression), a jammed packing but not one at its onset.
+  bool within_energy_window = false;
   ContactNetwork network;               // packing's overlapping pairs (relative gap < 0), rattlers removed
   std::vector<OnsetStep> steps;         // every minimisation, in order
   std::size_t iterations = 0;           // FIRE iterations, all minimisations

@@ -152,6 +152,9 @@ void print_summary(const Scene& scene, const PackingRun& run, const ContactNetwo
                  soft->unjammed_packing_fraction, soft->jammed_packing_fraction, soft->energy_per_particle,
                  backbone.c_str(), network.rattlers, network.backbone_contacts, network.isostatic_contacts,
                  soft->minimisations, wall);
+    if (!soft->within_energy_window)
+      std::fprintf(stderr, "warning: the bracket closed with E/N %.3e, above twice the threshold: the state unjams "
+                           "discontinuously, so this packing is jammed but not at its onset\n", soft->energy_per_particle);
     return;
   }
   const LsResult& ls = std::get<LsResult>(run.result);
