@@ -4,7 +4,7 @@ file(GLOB HARDPACK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
      ${CMAKE_CURRENT_SOURCE_DIR}/accuracy_*.cpp)
 add_library(hardpack_bench STATIC ${HARDPACK_BENCH_SOURCES})
 target_include_directories(hardpack_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hardpack_bench PUBLIC hardpack_protocols hardpack_voronoi hardpack_enumeration)
+target_link_libraries(hardpack_bench PUBLIC hardpack_protocols hardpack_voronoi hardpack_enumeration hardpack_interop)
 
 # Radical Voronoi against Voro++ (Debian voro++-dev), a separate program: ./bench_voronoi [N] [radius_ratio]
 # [repeats]. It computes the Voro++ cells with the Voronoi tests' helpers (tests/test_voronoi_*.hpp).

@@ -69,6 +69,7 @@ const std::map<std::string, std::vector<std::string>> earlier_options = {
     {"bench accuracy", {"--quick", "-o", "--plots", "--threads"}},
     {"bench certify", {"--quick", "--packing"}},
     {"bench finish", {"--quick", "--large"}},
+    {"bench soft", {"--quick", "--large"}},
 };
 
 // One documented option: its names ("-o", "--output"), the placeholder of its value ("" for a flag)

@@ -1,4 +1,4 @@
-// hardpack bench engine|enumeration|accuracy|certify|finish: the options, then the benchmark in bench/; bench
+// hardpack bench engine|enumeration|accuracy|certify|finish|soft: the options, then the benchmark in bench/; bench
 // accuracy also writes its JSON report and plots.
 #include <algorithm>
 #include <chrono>
@@ -18,6 +18,7 @@
 #include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
+#include "soft_benchmark.hpp"
 #include "python_scripts.hpp"
 
 namespace hardpack::cli {
@@ -67,6 +68,18 @@ int bench_finish(const Arguments& args) {
   line.option({.name = "--large", .help = "also N = 1e4 (many CPU minutes)", .set = set_to(large, true)});
   line.parse(args);
   bench::print_finish_benchmark(quick, large);
+  return 0;
+}
+
+int bench_soft(const Arguments& args) {
+  bool quick = false, large = false;
+  CommandLine line("bench soft");
+  line.describe("FIRE minimisations side by side with LAMMPS (lmp) on the same start, then the jamming onset by "
+                "bisection (Markdown on stdout). A benchmark, not a test.");
+  line.option({.name = "--quick", .help = "N = 1000 only, and the onset at N = 256", .set = set_to(quick, true)});
+  line.option({.name = "--large", .help = "also the N = 1e4 onset (CPU minutes)", .set = set_to(large, true)});
+  line.parse(args);
+  bench::print_soft_benchmark(quick, large);
   return 0;
 }
 

@@ -32,5 +32,6 @@ int bench_enumeration(const Arguments& args);
 int bench_accuracy(const Arguments& args);
 int bench_certify(const Arguments& args);
 int bench_finish(const Arguments& args);
+int bench_soft(const Arguments& args);
 
 }  // namespace hardpack::cli

@@ -17,7 +17,7 @@ namespace hardpack::cli {
 
 const std::vector<Command>& all_commands() {
   static const std::vector<Command> commands = {
-      {"generate", "make a jammed packing (Lubachevsky–Stillinger or Monte Carlo growth) from a scene", generate},
+      {"generate", "make a jammed packing (Lubachevsky–Stillinger, Monte Carlo growth or soft spheres) from a scene", generate},
       {"enumerate", "the distinct mechanically stable packings of a small system (3 to 64 particles), with their frequencies",
        enumerate},
       {"merge", "combine the shard results of one enumeration", merge},
@@ -35,6 +35,7 @@ const std::vector<Command>& all_commands() {
        bench_certify},
       {"bench finish", "the linear-programming finish's cost beside the compression's, and the certificate's",
        bench_finish},
+      {"bench soft", "soft-sphere FIRE beside LAMMPS's on the same start, and the jamming onset's cost", bench_soft},
   };
   return commands;
 }
