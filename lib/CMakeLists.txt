@@ -52,8 +52,9 @@ hardpack_subsystem(mc DEPENDS hardpack_scene hardpack_analysis hardpack_jamming)
 # Soft spheres: energy minimisation, jamming onset and compression above it, on the analyses' pair search.
 hardpack_subsystem(soft DEPENDS hardpack_analysis)
 # The one entry point from a scene to a packing (protocols/make_packing.hpp), with the packing
-# document and the checkpoint file.
-hardpack_subsystem(protocols DEPENDS hardpack_ls hardpack_mc hardpack_soft hardpack_io hardpack_certify)
+# document and the checkpoint file; and the forces a packing document gives (its imported
+# contact_forces, its overlaps, or its certificate's).
+hardpack_subsystem(protocols DEPENDS hardpack_ls hardpack_mc hardpack_soft hardpack_io hardpack_certify hardpack_interop)
 hardpack_subsystem(enumeration DEPENDS hardpack_protocols)
 
 # Everything, for the CLI.

@@ -1,18 +1,15 @@
 // analyze, section "forces": the force network (analysis/force_network.hpp; Hanifpour et al., PRE
-// 91, 062202, 2015, Sec. V): Z_m, beta_0(f_th) / N and the contact stress tensor. The forces are the
-// packing file's own contact_forces (imported from a soft-contact simulation by convert
-// --contact-forces), else the jamming certificate's, scaled to the file's measured pressure. A file
-// with overlaps and no contact_forces (a soft packing imported without its forces) gives Z_m from
-// its overlapping pairs alone, as the paper measures it in tomography: no forces, no beta_0 or stress.
-#include <cmath>
+// 91, 062202, 2015, Sec. V): Z_m, beta_0(f_th) / N and the contact stress tensor, of the forces
+// protocols/packing_forces.hpp picks: the file's contact_forces, else its overlapping pairs (Z_m
+// alone, no beta_0 or stress), else the jamming certificate's, the stress scaled to the file's
+// measured pressure.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/force_network.hpp"
-#include "analysis/packing_metrics.hpp"
 #include "analysis_report.hpp"
-#include "certify/force_balance.hpp"
-#include "interop/contact_forces.hpp"
+#include "protocols/packing_forces.hpp"
 
 namespace hardpack::cli {
 namespace {
@@ -23,34 +20,39 @@ nlohmann::json square_matrix(const std::vector<double>& values, int d) {
   return rows;
 }
 
+// The rule is protocols/packing_forces.hpp's; the certificate is the one shared with section certify.
+CertificateRequest shared_certificate_request(const AnalysisInput& input) {
+  return [&input] {
+    const SharedCertificate& shared = input.certificate;
+    return AvailableCertificate{shared.certificate ? &*shared.certificate : nullptr, shared.failure};
+  };
+}
+
 }  // namespace
 
 AnalysisForces analysis_forces(const AnalysisInput& input) {
-  if (input.document.contains("contact_forces"))
-    return {contact_force_vectors_from_json(input.document.at("contact_forces"), input.packing), "contact_forces"};
-  if (const std::vector<Overlap> overlaps = find_overlaps(input.packing, input.network.gap_tolerance); !overlaps.empty()) {
-    AnalysisForces pairs{{}, "overlaps"};
-    for (const Overlap& o : overlaps) pairs.contacts.push_back(minimum_image_contact(input.packing, o.i, o.j, 1));
-    return pairs;
+  try {
+    PackingForces forces = packing_forces(input.packing, input.document, input.network.gap_tolerance, shared_certificate_request(input));
+    return {std::move(forces.contacts), force_source_name(forces.source)};
+  } catch (const ForcesUnavailable& e) {
+    throw SectionSkipped(e.what());
   }
-  if (!input.certificate.certificate) throw SectionSkipped("no contact_forces in the file, and the certificate: " + input.certificate.failure);
-  const JammingCertificate& certificate = *input.certificate.certificate;
-  if (!certificate.forces_balanced)
-    throw SectionSkipped("no contact_forces in the file, and the certificate's forces do not balance (verdict " +
-                         certificate.verdict_text + (certificate.reason.empty() ? "" : ": " + certificate.reason) + ")");
-  return {contact_force_vectors(input.packing, certificate.force_balance), "certificate"};
 }
 
 SectionReport analyze_forces(const AnalysisInput& input) {
   const Packing& packing = input.packing;
   const int d = packing.dimension;
-  const auto [contacts, source] = analysis_forces(input);
-  std::string unit = "the file's force unit per length^" + std::to_string(d - 1);
-  double scale = 1;  // applied to the stress
-  ForceNetworkAnalysis analysis;
-  ForceNetwork network = analysis.compute(packing, contacts);
-  if (network.force_bearing_contacts == 0) throw SectionSkipped("no contact carries a force");
-  if (source == "overlaps") {
+  const PackingForceNetwork computed = [&] {
+    try {
+      return packing_force_network(packing, input.document, input.network.gap_tolerance, shared_certificate_request(input));
+    } catch (const ForcesUnavailable& e) {
+      throw SectionSkipped(e.what());
+    }
+  }();
+  const std::vector<ContactForceVector>& contacts = computed.forces.contacts;
+  const std::string source = force_source_name(computed.forces.source);
+  const ForceNetwork& network = computed.network;
+  if (computed.forces.source == ForceSource::overlaps) {
     SectionReport report;
     report.summary = {{"source", source},
                       {"force_bearing_contacts", network.force_bearing_contacts},
@@ -64,23 +66,6 @@ SectionReport analyze_forces(const AnalysisInput& input) {
     report.tables = {std::move(per_particle)};
     return report;
   }
-
-  if (source == "certificate") {
-    // Hard-sphere forces are the time-averaged collision impulses: the collision virial gives
-    // PV/(NkT) - 1 = V tr(sigma) / (d N kT). Scaled to it, sigma is in units of NkT/V.
-    const auto pressure = recorded_reduced_pressure(input.document);
-    if (pressure && *pressure > 1) {
-      scale = (*pressure - 1) / network.pressure;
-      unit = "N k T / V: the certificate's forces scaled so that tr(sigma)/d = metrics.reduced_pressure - 1, the collision "
-             "part of the measured PV/(NkT)";
-    } else {
-      unit = "the certificate's mean force per length^" + std::to_string(d - 1) + " (no metrics.reduced_pressure to scale to)";
-    }
-  }
-  for (std::vector<double>* tensor : {&network.stress, &network.deviator})
-    for (double& s : *tensor) s *= scale;
-  network.pressure *= scale;
-  network.deviator_norm *= scale;
 
   const double n = static_cast<double>(packing.size());
   std::vector<double> beta_0_per_n, components_per_n;
@@ -97,10 +82,10 @@ SectionReport analyze_forces(const AnalysisInput& input) {
                     {"largest_net_force", network.largest_net_force},
                     {"beta_0", {{"f_th", network.thresholds}, {"beta_0_over_N", beta_0_per_n},
                                 {"components_over_N", components_per_n}}},
-                    {"stress", {{"unit", unit}, {"tensor", square_matrix(network.stress, d)}, {"pressure", network.pressure},
+                    {"stress", {{"unit", computed.stress_unit}, {"tensor", square_matrix(network.stress, d)}, {"pressure", network.pressure},
                                 {"deviator", square_matrix(network.deviator, d)}, {"deviator_norm", network.deviator_norm},
                                 {"deviator_norm_over_pressure", network.deviator_norm / network.pressure}}}};
-  if (source == "contact_forces") report.summary["mean_force"] = network.mean_force;
+  if (computed.forces.source == ForceSource::contact_forces) report.summary["mean_force"] = network.mean_force;
 
   Table per_particle("forces_particles", true);
   per_particle.add("z_m", as_doubles(network.z_m));

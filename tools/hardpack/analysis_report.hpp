@@ -73,11 +73,9 @@ struct AnalysisInput {
   const SharedCertificate& certificate;  // run when "certify" runs, or "forces" without contact_forces
 };
 
-// The contacts with their forces for the sections that read them (forces, subsets): the file's
-// contact_forces; else, when pairs overlap by more than the contact tolerance (a soft packing), those
-// pairs with unit forces (source "overlaps": they count, their forces are unknown); else the shared
-// certificate's balanced forces (source "certificate"). Throws SectionSkipped saying why when there
-// are none.
+// The contacts with their forces for the sections that read them (forces, subsets), by the rule of
+// protocols/packing_forces.hpp, from the shared certificate; source its force_source_name. Throws
+// SectionSkipped saying why when there are none.
 struct AnalysisForces {
   std::vector<ContactForceVector> contacts;
   std::string source;

@@ -21,6 +21,7 @@
 #include "io/atomic_file.hpp"
 #include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
+#include "protocols/packing_forces.hpp"
 #include "provenance.hpp"
 #include "core/number_format.hpp"
 #include "scene/scene.hpp"
@@ -290,10 +291,10 @@ json analyze_packing(const AnalyzeOptions& options, const std::string& path, std
     timings["tessellation"] = seconds_since(clock);
   }
   // One certificate for the sections that read it; "forces" and "subsets" read a file's own
-  // contact_forces, or its overlaps, instead.
+  // contact_forces, or its overlaps, instead (protocols/packing_forces.hpp).
   SharedCertificate certificate;
   if (selected(options, "certify") || ((selected(options, "forces") || selected(options, "subsets")) &&
-                                       !document.contains("contact_forces") && overlaps.at("pairs").get<std::size_t>() == 0)) {
+                                       force_source(packing, document, tolerance) == ForceSource::certificate)) {
     clock = std::chrono::steady_clock::now();
     certificate = shared_certificate(options, packing, network);
     timings["certificate"] = seconds_since(clock);
