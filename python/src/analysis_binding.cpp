@@ -1,5 +1,6 @@
 // hardpack.analysis: Contacts, Fabric, RadialDistribution, ModifiedRadialDistribution, BondOrder,
-// Hexatic (this file) and Voronoi, Triclinic (voronoi_binding.cpp), each on the library's compute().
+// Hexatic (this file), Voronoi, Triclinic (voronoi_binding.cpp) and ForceNetwork
+// (force_network_binding.cpp), each on the library's compute().
 #include <numeric>
 #include <optional>
 #include <string>
@@ -257,6 +258,7 @@ void bind_analysis(py::module_& a) {
            }),
            "neighbours"_a = "nearest", "k"_a = 6, "symmetry"_a = HexaticOptions{}.symmetry, "tolerance"_a = py::none());
   bind_voronoi(a);
+  bind_force_network(a);
 }
 
 }  // namespace hardpack::python

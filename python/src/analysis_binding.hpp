@@ -23,5 +23,7 @@ pybind11::class_<Analysis, AnalysisResults> bind_computation(pybind11::module_& 
 
 // Voronoi and Triclinic (voronoi_binding.cpp).
 void bind_voronoi(pybind11::module_& analysis);
+// ForceNetwork (force_network_binding.cpp).
+void bind_force_network(pybind11::module_& analysis);
 
 }  // namespace hardpack::python
