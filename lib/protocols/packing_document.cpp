@@ -16,15 +16,15 @@ bool certifies(const PackingRun& run, Certification certification) {
          (run.jams && run.packing().size() <= certify_by_linear_algebra_up_to);
 }
 
-ContactNetwork write_packing_document(const std::string& path, const Scene& scene, const PackingRun& run,
-                                      const PackingDocumentOptions& options) {
+RunDocument packing_document(const Scene& scene, const PackingRun& run, const PackingDocumentOptions& options,
+                             const std::function<bool(const nlohmann::json&)>& before_certificate) {
   const Packing& packing = run.packing();
   PackingReport report = report_packing(packing, run.contact_tolerance());
   report.metrics.update(run.metrics);
   nlohmann::json document = packing_to_json_in_unit(packing, scene.output.length_unit);
   document["scene"] = scene_to_json(scene);
   nlohmann::json certify_seconds;
-  const auto save = [&](const std::string& phase) {
+  const auto stage = [&](const std::string& phase) {
     document["metrics"] = report.metrics;
     document["contacts"] = report.contacts;
     document["interrupted"] = !phase.empty();
@@ -33,20 +33,14 @@ ContactNetwork write_packing_document(const std::string& path, const Scene& scen
     document["provenance"] = options.provenance();
     document["provenance"].update(run.timings);
     if (!certify_seconds.is_null()) document["provenance"]["certify_seconds"] = certify_seconds;
-    save_json(path, document);
   };
   if (!certifies(run, options.certification)) {
-    save(run.interrupted_during);
-    return std::move(report.network);
+    stage(run.interrupted_during);
+    return {std::move(document), std::move(report.network)};
   }
-  bool written = true;
-  try {
-    save("jamming_certificate");
-  } catch (const std::runtime_error& e) {
-    std::fprintf(stderr, "hardpack: %s\n", e.what());
-    written = false;
-  }
-  if (options.certificate_starts) options.certificate_starts(written);
+  stage("jamming_certificate");
+  const bool kept = before_certificate ? before_certificate(document) : false;
+  if (options.certificate_starts) options.certificate_starts(kept);
   JammingCertificateOptions certificate_options;
   certificate_options.contact_tolerance = run.contact_tolerance();
   certificate_options.linear_programs =
@@ -56,8 +50,23 @@ ContactNetwork write_packing_document(const std::string& path, const Scene& scen
   certificate.erase("seconds");
   if (options.certificate_ends) options.certificate_ends();
   report.metrics["jamming_certificate"] = certificate;
-  save("");
-  return std::move(report.network);
+  stage("");
+  return {std::move(document), std::move(report.network)};
+}
+
+ContactNetwork write_packing_document(const std::string& path, const Scene& scene, const PackingRun& run,
+                                      const PackingDocumentOptions& options) {
+  RunDocument written = packing_document(scene, run, options, [&](const nlohmann::json& before) {
+    try {
+      save_json(path, before);
+      return true;
+    } catch (const std::runtime_error& e) {
+      std::fprintf(stderr, "hardpack: %s\n", e.what());
+      return false;
+    }
+  });
+  save_json(path, written.document);
+  return std::move(written.network);
 }
 
 }  // namespace hardpack

@@ -29,11 +29,21 @@ struct PackingDocumentOptions {
   std::function<void()> certificate_ends;
 };
 
-// Writes the document atomically to `path` and returns the packing's contact network (for a summary
-// line). With a certificate, the finished packing is written first, marked "interrupted_during":
-// "jamming_certificate", then again whole; if that first write fails, the run goes on to the final
-// one. The run's timings and the certificate's seconds go to the provenance: the metrics are a
-// function of the packing, so a resumed run repeats them bit for bit.
+// The document of a run, in memory, and the packing's contact network (for a summary line). With a
+// certificate, the document of the finished packing, marked "interrupted_during":
+// "jamming_certificate", goes to `before_certificate` first, which says whether it kept it (the
+// packing_written of certificate_starts); the document returned is the whole one, after the
+// certificate. The run's timings and the certificate's seconds go to the provenance: the metrics are
+// a function of the packing, so a resumed run repeats them bit for bit.
+struct RunDocument {
+  nlohmann::json document;
+  ContactNetwork network;
+};
+RunDocument packing_document(const Scene& scene, const PackingRun& run, const PackingDocumentOptions& options = {},
+                             const std::function<bool(const nlohmann::json&)>& before_certificate = {});
+
+// packing_document written atomically to `path`, the document before the certificate too; if that
+// first write fails, the run goes on to the final one. Returns the contact network.
 ContactNetwork write_packing_document(const std::string& path, const Scene& scene, const PackingRun& run,
                                       const PackingDocumentOptions& options = {});
 

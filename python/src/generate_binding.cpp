@@ -1,8 +1,6 @@
 // hardpack._generate (LS or MC, as `hardpack generate` runs a scene) and hardpack._enumerate (as
 // `hardpack enumerate`); the package's generate() and enumerate() wrap them (python/hardpack).
 // Both run through the library's entry point (protocols/make_packing.hpp), as the CLI does.
-#include <cstdlib>
-#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -61,32 +59,14 @@ class ProgressBridge {
   std::optional<py::error_already_set> failure_;
 };
 
-// The packing file's document of a run, by the library's own writer (protocols/packing_document.hpp)
-// into a temporary directory: the document `hardpack generate` writes, certificate included (with the
-// same rule), read back as a Packing. An interrupt during the certificate leaves the document written
-// before it, marked "interrupted_during": "jamming_certificate"; it is read back and raised with.
-class TemporaryDirectory {
- public:
-  TemporaryDirectory() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "hardpack-python-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot make a temporary directory in " + pattern);
-    path_ = pattern;
-  }
-  ~TemporaryDirectory() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-std::shared_ptr<PythonPacking> packing_read_back(const std::string& path) {
-  PackingDocument document = load_packing_document(path);
+// The packing file's document of a run (protocols/packing_document.hpp: the document `hardpack
+// generate` writes, certificate included, with the same rule) as a Packing. It goes through its text,
+// as the file does, so that the Packing is the one `Packing.load` gives of that file (NaN becomes null).
+std::shared_ptr<PythonPacking> packing_of_document(const nlohmann::json& run_document) {
+  nlohmann::json document = nlohmann::json::parse(run_document.dump());
   auto packing = std::make_shared<PythonPacking>();
-  packing->packing = std::move(document.packing);
-  packing->document = members_besides_packing(std::move(document.document));
+  packing->packing = packing_from_json(document);
+  packing->document = members_besides_packing(std::move(document));
   packing->document.erase("provenance");  // empty: the run's timings alone, which vary from run to run
   return packing;
 }
@@ -136,24 +116,29 @@ std::shared_ptr<PythonPacking> generate(const py::object& scene_argument, const 
   ProtocolHooks hooks;
   hooks.progress = [&](const ProtocolProgress& p) { bridge.report([&] { return progress_report(p); }); };
   if (point) hooks.resume = &point->state;
-  const TemporaryDirectory directory;
-  const std::string path = (directory.path() / "packing.json").string();
   std::optional<PackingRun> run;
+  // An interrupt during the certificate leaves the document made before it, marked
+  // "interrupted_during": "jamming_certificate"; it is raised with.
+  nlohmann::json document, before_certificate;
   bool interrupted_in_certificate = false;
   {
     const InterruptScope interrupts;
     py::gil_scoped_release release;
     run = make_packing(scene, hooks);
-    PackingDocumentOptions document;
-    document.certification = certification;
+    PackingDocumentOptions options;
+    options.certification = certification;
     try {
-      if (!bridge.failed()) write_packing_document(path, scene, *run, document);
+      if (!bridge.failed())
+        document = packing_document(scene, *run, options, [&](const nlohmann::json& before) {
+                     before_certificate = before;
+                     return true;
+                   }).document;
     } catch (const Interrupted&) {
       interrupted_in_certificate = true;
     }
   }
   bridge.raise_failure();
-  std::shared_ptr<PythonPacking> packing = packing_read_back(path);
+  std::shared_ptr<PythonPacking> packing = packing_of_document(interrupted_in_certificate ? before_certificate : document);
   if (interrupted_in_certificate)
     raise_interrupted("interrupted during the jamming certificate",
                       py::dict("packing"_a = packing, "stage"_a = "jamming_certificate", "checkpoint"_a = py::none()));
