@@ -13,7 +13,7 @@ double Packing::box_volume() const {
 double Packing::packing_fraction() const {
   double occupied = 0.0;
   for (double r : radii) occupied += ball_volume(dimension, r);
-  return occupied / box_volume();
+  return occupied / boundary.container_volume(box);
 }
 
 double Packing::mean_diameter() const {
@@ -27,9 +27,11 @@ void scale_lengths(Packing& packing, double scale) {
   for (std::size_t k = 0; k < packing.positions.size(); ++k) {
     double& coordinate = packing.positions[k];
     coordinate *= scale;
-    if (coordinate == packing.box[k % packing.dimension]) coordinate = 0;
+    const std::size_t axis = k % packing.dimension;
+    if (packing.boundary.periodic[axis] && coordinate == packing.box[axis]) coordinate = 0;
   }
   for (double& radius : packing.radii) radius *= scale;
+  if (packing.boundary.container) packing.boundary.container->radius *= scale;
 }
 
 }  // namespace hardpack
