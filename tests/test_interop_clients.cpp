@@ -123,6 +123,24 @@ const Client liggghts{"liggghts", "atom_style sphere\natom_modify map array\nbou
                       "pair_style gran model hertz tangential history\npair_coeff * *\ntimestep 1e-6\n",
                       "dump_modify out format \"%d %d %.17g %.17g %.17g %.17g\" sort id\n"};
 
+// Runs `setup` (which reads packing.data) for 0 steps with the thermo line of the box and a dump of
+// every atom (out.dump); checks that the log read `atoms` atoms and kept them. Returns the thermo line
+// (step atoms xlo xhi ylo yhi zlo zhi).
+std::vector<double> run_zero_steps(const fs::path& program, const Client& client, const TemporaryDirectory& dir,
+                                   const std::string& setup, std::size_t atoms) {
+  const std::string script = setup + "thermo_style custom step atoms xlo xhi ylo yhi zlo zhi\nthermo_modify format float %.17g\n"
+                             "dump out all custom 1 out.dump id type x y z radius\n" + client.dump_format + "run 0\n";
+  std::ofstream(dir / "in.run") << script;
+  REQUIRE_MESSAGE(run_in(dir.path(), "'" + program.string() + "' -in in.run -log log.txt -screen none") == 0,
+                  read_text(dir / "log.txt"));
+  const std::string log = read_text(dir / "log.txt");
+  CHECK(atoms_read(log) == atoms);
+  const std::vector<double> thermo = thermo_values(log);
+  REQUIRE(thermo.size() == 8);
+  CHECK(thermo[1] == atoms);
+  return thermo;
+}
+
 // Runs the client on a hardpack data file and checks its log and dump against the packing.
 void check_client_reads(const Client& client, int dimension) {
   const auto program = find_program(client.program);
@@ -135,19 +153,9 @@ void check_client_reads(const Client& client, int dimension) {
   const TemporaryDirectory dir("hardpack-interop-" + client.program + "-" + std::to_string(dimension));
   const Packing packing = jittered_crystal(dimension, 100 + dimension, 8, 5);
   hardpack::export_packing((dir / "packing.data").string(), PackingFormat::lammps_data, packing, {});
-  std::string script = (dimension == 2 ? "dimension 2\n" : "") + client.setup + "read_data packing.data\n" + client.physics;
-  if (dimension == 2) script += "fix flat all enforce2d\n";
-  script += "thermo_style custom step atoms xlo xhi ylo yhi zlo zhi\nthermo_modify format float %.17g\n";
-  script += "dump out all custom 1 out.dump id type x y z radius\n" + client.dump_format + "run 0\n";
-  std::ofstream(dir / "in.run") << script;
-
-  REQUIRE_MESSAGE(run_in(dir.path(), "'" + program->string() + "' -in in.run -log log.txt -screen none") == 0,
-                  read_text(dir / "log.txt"));
-  const std::string log = read_text(dir / "log.txt");
-  CHECK(atoms_read(log) == packing.size());
-  const std::vector<double> thermo = thermo_values(log);
-  REQUIRE(thermo.size() == 8);
-  CHECK(thermo[1] == packing.size());
+  std::string setup = (dimension == 2 ? "dimension 2\n" : "") + client.setup + "read_data packing.data\n" + client.physics;
+  if (dimension == 2) setup += "fix flat all enforce2d\n";
+  const std::vector<double> thermo = run_zero_steps(*program, client, dir, setup, packing.size());
   const std::vector<double> expected_box = {0, packing.box[0], 0, packing.box[1],
                                             dimension == 2 ? -0.5 : 0, dimension == 2 ? 0.5 : packing.box[2]};
   for (int k = 0; k < 6; ++k) CHECK(thermo[2 + k] == expected_box[k]);
@@ -385,6 +393,41 @@ void check_relaxation_round_trip(const Relaxation& run) {
 
 TEST_CASE("LAMMPS reads hardpack's data file: N atoms, the box and the radii; its dump reads back exactly") {
   for (int dimension : {2, 3}) check_client_reads(lammps, dimension);
+}
+
+TEST_CASE("LAMMPS reads a walled data file (boundary p p f): every atom kept, its ff dump reads back as the walled packing") {
+  const auto program = find_program(lammps.program);
+  if (!program) {
+    MESSAGE("skipped: lmp is not installed (Debian package lammps)");
+    return;
+  }
+  // A simple cubic crystal of touching spheres whose bottom and top layers touch the walls at z = 0 and 4.
+  Packing packing;
+  packing.dimension = 3;
+  packing.box = {4, 4, 4};
+  packing.boundary.periodic = {true, true, false};
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) {
+        packing.positions.insert(packing.positions.end(), {i + 0.5, j + 0.5, k + 0.5});
+        packing.radii.push_back(0.5);
+      }
+  const TemporaryDirectory dir("hardpack-interop-lammps-walls");
+  hardpack::export_packing((dir / "packing.data").string(), PackingFormat::lammps_data, packing, {});
+  CHECK(read_text(dir / "packing.data").find("(boundary p p f)") != std::string::npos);
+  std::string setup = lammps.setup;
+  setup.replace(setup.find("boundary p p p"), 14, "boundary p p f");
+  // No atom lost through the fixed boundary.
+  const std::vector<double> thermo = run_zero_steps(*program, lammps, dir, setup + "read_data packing.data\n" + lammps.physics,
+                                                    packing.size());
+  CHECK(thermo[6] == 0);
+  CHECK(thermo[7] == 4);
+  CHECK(read_text(dir / "out.dump").find("ITEM: BOX BOUNDS pp pp ff") != std::string::npos);
+  const Packing back = hardpack::import_packing((dir / "out.dump").string(), PackingFormat::lammps_dump, {}).packing;
+  CHECK(back.boundary == packing.boundary);
+  CHECK(back.box == packing.box);
+  CHECK(back.positions == packing.positions);
+  CHECK(back.radii == packing.radii);
 }
 
 TEST_CASE("LIGGGHTS reads hardpack's data file: N atoms, the box and the radii") {

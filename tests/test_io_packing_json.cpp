@@ -95,6 +95,28 @@ TEST_CASE("packing JSON round trip is bit-exact") {
   }
 }
 
+TEST_CASE("walls and containers round-trip; a file from before walls reads as fully periodic") {
+  Packing can;
+  can.dimension = 3;
+  can.box = {6, 6, 10};
+  can.boundary.periodic = {false, false, false};
+  can.boundary.container = hardpack::Container{hardpack::Container::Shape::cylinder, 2, 3};
+  can.positions = {3, 3, 0.5, 5.5, 3, 9.5, 0.1 + 0.4, 3, 5};
+  can.radii = {0.5, 0.5, 0.5};
+  const json written = hardpack::packing_to_json(can);
+  CHECK(written["box"]["periodic"] == json({false, false, false}));
+  CHECK(written["container"] == json({{"type", "cylinder"}, {"axis", "z"}, {"radius", 3}}));
+  const Packing read = hardpack::packing_from_json(json::parse(written.dump()));
+  CHECK(read.boundary == can.boundary);
+  CHECK(bit_identical(read.positions, can.positions));
+  CHECK(read.packing_fraction() == doctest::Approx(3 * (4.0 / 3 * 0.125) / (9 * 10)).epsilon(1e-14));
+  // Positions exactly on the walls' contact (the floor at 0, the lid at 10, the cylinder at radius 3) are accepted.
+  const Packing periodic = hardpack::packing_from_json(valid_document());
+  CHECK(periodic.boundary.fully_periodic(3));
+  CHECK_FALSE(written.contains("scene"));
+  CHECK_FALSE(hardpack::packing_to_json(periodic).contains("container"));
+}
+
 TEST_CASE("saved file is readable: one position per line, members callers add are kept and ignored") {
   Packing packing;
   packing.dimension = 2;
@@ -136,8 +158,26 @@ TEST_CASE("validation errors name the field, the requirement and the value") {
       {[](json& d) { d["box"]["lengths"][1] = 0; }, "box.lengths[1]: must be > 0, got 0"},
       {[](json& d) { d["box"]["lengths"][2] = std::numeric_limits<double>::infinity(); },
        "box.lengths[2]: must be finite, got inf"},
-      {[](json& d) { d["box"]["periodic"][1] = false; },
-       "box.periodic: only periodic boxes are supported, got [true,false,true]"},
+      {[](json& d) { d["box"]["periodic"][2] = false; },
+       "particles.positions[2]: particle 2, radius 0.7, crosses the wall z_high (relative gap -0.857143)"},
+      {[](json& d) { d["box"]["periodic"][2] = false, d["particles"]["positions"][2][2] = 8; },
+       "particles.positions[2]: particle 2, radius 0.7, crosses the wall z_high (relative gap -1)"},
+      {[](json& d) { d["box"]["periodic"][2] = false, d["particles"]["positions"][2][2] = 8.5; },
+       "particles.positions[2][2]: must lie in [0, L] (walled) with L = 8.0, got 8.5"},
+      {[](json& d) { d["container"] = {{"type", "cylinder"}, {"radius", 4}}; },
+       "container: the container bounds the box along x, which must then be walled"},
+      {[](json& d) { d["container"] = {{"type", "cone"}, {"radius", 4}}; },
+       R"(container.type: must be one of "cylinder", "sphere", got "cone")"},
+      {[](json& d) {
+         d["box"]["periodic"] = {false, false, true};
+         d["container"] = {{"type", "cylinder"}, {"radius", 4.5}};
+       },
+       "particles.positions[0]: particle 0, radius 0.5, crosses the wall container (relative gap -2)"},
+      {[](json& d) {
+         d["box"]["periodic"] = {false, false, true};
+         d["container"] = {{"type", "cylinder"}, {"radius", 5.5}};
+       },
+       "container: the container (diameter 11) is larger than the box along x (length 10)"},
       {[](json& d) { d["box"]["periodic"][0] = 1; }, "box.periodic[0]: must be a boolean, got 1"},
       {[](json& d) { d["particles"]["radii"] = json::array(); }, "particles.radii: must not be empty"},
       {[](json& d) { d["particles"]["radii"][2] = -0.5; }, "particles.radii[2]: must be > 0, got -0.5"},

@@ -109,8 +109,42 @@ std::vector<Rejection> rejections() {
        "particles.distribution.radii[1]", "-2"},
       {scene_with({{"particles", {{"count", 2}, {"distribution", {{"type", "list"}, {"radii", 1}}}}}}),
        "particles.distribution.radii", "1"},
-      {scene_with({{"box", {{"periodic", false}}}}), "box.periodic", "false"},
+      {scene_with({{"box", {{"periodic", {true, false}}}}}), "box.periodic", "[true,false]"},
       {scene_with({{"box", {{"periodic", 1}}}}), "box.periodic", "1"},
+      {scene_with({{"box", {{"periodic", {true, 1, true}}}}}), "box.periodic[1]", "1"},
+      {scene_with({{"box", {{"aspect", {1, 1, 1}}, {"lengths", {5, 5, 5}}}}}), "box.aspect and box.lengths", ""},
+      {scene_with({{"box", {{"lengths", {5, 5}}}}}), "box.lengths", "[5,5]"},
+      {scene_with({{"box", {{"lengths", {5, -5, 5}}}}}), "box.lengths[1]", "-5"},
+      {scene_with({{"box", {{"aspect", {1, 1, 2}}}}, {"container", {{"type", "sphere"}, {"radius", 3}}}}), "box.aspect", ""},
+      {scene_with({{"container", {{"type", "box"}, {"radius", 3}}}}), "container.type", "\"box\""},
+      {scene_with({{"container", {{"type", "sphere"}}}}), "container.radius: required", ""},
+      {scene_with({{"container", {{"type", "sphere"}, {"radius", 0}}}}), "container.radius", "0"},
+      {scene_with({{"container", {{"type", "sphere"}, {"radius", 3}, {"axis", "z"}}}}), "container.axis: unknown key", ""},
+      {scene_with({{"container", {{"type", "cylinder"}, {"radius", 3}, {"axis", "w"}}}}), "container.axis", "\"w\""},
+      {scene_with({{"dimension", 2}, {"container", {{"type", "cylinder"}, {"radius", 3}}}}), "container.type", "\"cylinder\""},
+      // Rules of the boundary that JSON Schema cannot express.
+      {scene_with({{"box", {{"periodic", true}}}, {"container", {{"type", "sphere"}, {"radius", 3}}}}), "box.periodic", "true",
+       false},
+      {scene_with({{"box", {{"periodic", {false, true, true}}}}, {"container", {{"type", "cylinder"}, {"radius", 3}}}}),
+       "box.periodic[1]", "true", false},
+      {scene_with({{"box", {{"lengths", {5, 5, 8}}}}, {"container", {{"type", "cylinder"}, {"axis", 2}, {"radius", 3}}}}),
+       "container.radius: the container (diameter 6) is larger than the box along x", "", false},
+      {scene_with({{"container", {{"type", "sphere"}, {"radius", 0.4}}}}), "container.radius", "0.4", false},
+      {scene_with({{"container", {{"type", "sphere"}, {"radius", 1.5}}}}),
+       "container.radius: the initial packing fraction would be 0.37037, above 0.3", "", false},
+      {scene_with({{"box", {{"periodic", false}}}, {"protocol", {{"initial_packing_fraction", 0.4}}}}),
+       "protocol.initial_packing_fraction: the initial packing fraction would be 0.4, above 0.3", "", false},
+      {scene_with({{"box", {{"lengths", {5, 5, 5}}}}, {"protocol", {{"initial_packing_fraction", 0.3}}}}),
+       "box.lengths and protocol.initial_packing_fraction: both set the initial packing fraction", "", false},
+      {scene_with({{"container", {{"type", "sphere"}, {"radius", 3}}}, {"protocol", {{"initial_packing_fraction", 0.3}}}}),
+       "container.radius and protocol.initial_packing_fraction", "", false},
+      {scene_with({{"box", {{"lengths", {2, 2, 2}}}}}), "box.lengths: the initial packing fraction would be 0.654498, above 0.45",
+       "", false},
+      {scene_with({{"box", {{"periodic", {false, true, true}}, {"lengths", {0.9, 5, 5}}}}}),
+       "box.lengths: the box between the walls along x would be 0.9", "", false},
+      {scene_with({{"box", {{"periodic", false}}}, {"protocol", {{"type", "mc"}}}}), "box.periodic: the mc protocol", "", false},
+      {scene_with({{"container", {{"type", "sphere"}, {"radius", 3}}}, {"protocol", {{"type", "soft"}}}}),
+       "container: the soft protocol", "", false},
       {scene_with({{"box", {{"aspect", {1, 2}}}}}), "box.aspect", "[1,2]"},
       {scene_with({{"dimension", 2}, {"box", {{"aspect", {1, 2, 3}}}}}), "box.aspect", "[1,2,3]"},
       {scene_with({{"box", {{"aspect", {1, 0, 1}}}}}), "box.aspect[1]", "0"},
@@ -231,6 +265,15 @@ std::vector<Scene> unusual_scenes() {
            {"seed", 0}})),
       hardpack::parse_scene(scene_with({{"particles", {{"distribution", {{"type", "uniform"}, {"width", 1}}}}},
                                         {"protocol", {{"type", "mc"}, {"initial_packing_fraction", 0.45}}}})),
+      // Walls and containers: a tube along x, a disk, a walled slab of given lengths, a closed can, a
+      // periodic box of given lengths.
+      hardpack::parse_scene(scene_with({{"particles", {{"count", 100}}}, {"container", {{"type", "cylinder"}, {"axis", "x"}, {"radius", 2.5}}}})),
+      hardpack::parse_scene(scene_with({{"dimension", 2}, {"container", {{"type", "sphere"}, {"radius", 4}}}})),
+      hardpack::parse_scene(scene_with({{"box", {{"periodic", {false, true, false}}, {"lengths", {6, 5, 7.5}}}},
+                                        {"protocol", {{"type", "nve"}, {"time", 1}}}})),
+      hardpack::parse_scene(scene_with({{"particles", {{"count", 20}}}, {"box", {{"periodic", false}, {"lengths", {6, 6, 10}}}},
+                                        {"container", {{"type", "cylinder"}, {"axis", 2}, {"radius", 3}}}})),
+      hardpack::parse_scene(scene_with({{"box", {{"lengths", {3, 3.5, 4}}}}})),
   };
 }
 
@@ -249,7 +292,7 @@ auto fields(const hardpack::McProtocol& p) {
 }
 auto fields(const hardpack::EngineOptions& e) { return std::tie(e.queue, e.shell); }
 auto fields(const Scene& s) {
-  return std::tuple_cat(std::tie(s.dimension, s.count, s.aspect, s.protocol, s.seed), fields(s.distribution),
+  return std::tuple_cat(std::tie(s.dimension, s.count, s.aspect, s.boundary, s.lengths, s.protocol, s.seed), fields(s.distribution),
                         fields(s.ls), fields(s.mc), fields(s.nve), fields(s.engine));
 }
 
@@ -277,8 +320,9 @@ TEST_CASE("the documented error messages are exact") {
   CHECK(rejection_message(scene_with({{"protocol", {{"growth_rate", 0}}}})) ==
         "protocol.stop.time: required when growth_rate is 0 (growth_rate 0 is the NVE measurement: write {\"type\": "
         "\"nve\", \"packing_fraction\": ..., \"equilibration_time\": ..., \"time\": ...})");
-  CHECK(rejection_message(scene_with({{"box", {{"periodic", false}}}})) ==
-        "box.periodic: only periodic boxes are supported, got false");
+  CHECK(rejection_message(scene_with({{"box", {{"periodic", false}}}, {"protocol", {{"type", "mc"}}}})) ==
+        "box.periodic: the mc protocol runs in periodic boxes only; walls and containers are for the event-driven "
+        "protocols (ls, nve)");
   CHECK(rejection_message(scene_with(
             {{"particles", {{"count", 5}, {"distribution", {{"type", "list"}, {"radii", {1, 1, 1, 0, 1}}}}}}})) ==
         "particles.distribution.radii[3]: must be > 0, got 0");

@@ -49,8 +49,8 @@ double for_each_bond(const Packing& packing, const WeightedNeighbourList& list, 
   for (std::size_t b = list.offsets[i]; b < list.offsets[i + 1]; ++b) {
     const std::size_t j = list.neighbours[b];
     Eigen::Matrix<double, Dim, 1> separation;
-    for (int a = 0; a < Dim; ++a)
-      separation[a] = minimum_image(packing.position(j)[a] - packing.position(i)[a], packing.box[a]);
+    for (int a = 0; a < Dim; ++a) separation[a] = packing.position(j)[a] - packing.position(i)[a];
+    packing.boundary.minimum_image(packing.box, separation.data());
     if (!(separation.squaredNorm() > 0))
       throw std::invalid_argument("bond order: particles " + std::to_string(i) + " and " + std::to_string(j) +
                                   " coincide; their bond has no direction");
@@ -99,21 +99,35 @@ double half_point(std::vector<double> values) {
   return *half;
 }
 
-double fraction_within(const std::vector<double>& values, double centre, double tolerance) {
+void check_region(const std::vector<std::uint8_t>& region, std::size_t n) {
+  if (!region.empty() && region.size() != n)
+    throw std::invalid_argument("bond order: the region needs one entry per particle");
+}
+
+// The particles the results describe: the region's, or every particle without one.
+std::size_t region_size(const std::vector<std::uint8_t>& region, std::size_t n) {
+  return region.empty() ? n : static_cast<std::size_t>(std::count(region.begin(), region.end(), 1));
+}
+
+bool in_region(const std::vector<std::uint8_t>& region, std::size_t i) { return region.empty() || region[i]; }
+
+// Values outside the region are NaN, so they never fall in a window; the region sets the count.
+double fraction_within(const std::vector<double>& values, double centre, double tolerance, std::size_t described) {
   const auto inside = std::count_if(values.begin(), values.end(),
                                     [&](double v) { return std::abs(v - centre) <= tolerance; });
-  return static_cast<double>(inside) / values.size();
+  return static_cast<double>(inside) / described;
 }
 
 // The fraction of particles with q6 and q4 within the windows about the given centres and w4 of the
 // given sign (CrystalWindows' joint criterion).
 double fraction_within_all(const std::vector<double>& q4, const std::vector<double>& w4, const std::vector<double>& q6,
-                           double q4_centre, double q6_centre, double w4_sign, const CrystalWindows& windows) {
+                           double q4_centre, double q6_centre, double w4_sign, const CrystalWindows& windows,
+                           std::size_t described) {
   std::size_t inside = 0;
   for (std::size_t i = 0; i < q6.size(); ++i)
     inside += std::abs(q6[i] - q6_centre) <= windows.q6_tolerance && std::abs(q4[i] - q4_centre) <= windows.q4_tolerance &&
               w4[i] * w4_sign > 0;
-  return static_cast<double>(inside) / q6.size();
+  return static_cast<double>(inside) / described;
 }
 
 }  // namespace
@@ -142,7 +156,12 @@ WeightedNeighbourList nearest_neighbours(const Packing& packing, int k) {
   const std::size_t n = packing.size();
   if (k < 1 || static_cast<std::size_t>(k) >= n)
     throw std::invalid_argument("nearest neighbours: k must lie in [1, N - 1], got " + std::to_string(k));
-  const double limit = 0.5 * *std::min_element(packing.box.begin(), packing.box.end());
+  // Bonds take minimum images along periodic axes only, so only those bound the reach.
+  double limit = 0;
+  for (int a = 0; a < packing.dimension; ++a) limit += packing.box[a] * packing.box[a];
+  limit = std::sqrt(limit);
+  for (int a = 0; a < packing.dimension; ++a)
+    if (packing.boundary.periodic[a]) limit = std::min(limit, 0.5 * packing.box[a]);
   // A sphere expected to hold 2 k neighbours at the mean density; doubled until every particle has k.
   double cutoff = std::min(limit, std::pow(2.0 * k * packing.box_volume() / (n * ball_volume(packing.dimension, 1.0)),
                                            1.0 / packing.dimension));
@@ -230,7 +249,9 @@ BondOrder compute_bond_order(const Packing& packing, const WeightedNeighbourList
   std::vector<std::vector<Complex>> qlm = global_qlm;
   double global_weight = 0;
 
+  check_region(options.region, n);
   for (std::size_t i = 0; i < n; ++i) {
+    if (!in_region(options.region, i)) continue;
     for (auto& values : qlm) std::fill(values.begin(), values.end(), 0.0);
     const double weight = for_each_bond<3>(packing, neighbours, i, [&](double w, const Eigen::Vector3d& bond) {
       const double theta = std::acos(std::clamp(bond.z() / bond.norm(), -1.0, 1.0));
@@ -270,14 +291,15 @@ BondOrder compute_bond_order(const Packing& packing, const WeightedNeighbourList
   if (six != options.degrees.end()) {
     const std::vector<double>& q6 = result.q[six - options.degrees.begin()];
     const CrystalWindows& windows = options.windows;
-    result.fcc_fraction = fraction_within(q6, windows.fcc_q6, windows.q6_tolerance);
-    result.hcp_fraction = fraction_within(q6, windows.hcp_q6, windows.q6_tolerance);
+    const std::size_t described = region_size(options.region, n);
+    result.fcc_fraction = fraction_within(q6, windows.fcc_q6, windows.q6_tolerance, described);
+    result.hcp_fraction = fraction_within(q6, windows.hcp_q6, windows.q6_tolerance, described);
     result.w6_half_point = half_point(result.w[six - options.degrees.begin()]);
     if (four != options.degrees.end()) {
       const std::vector<double>& q4 = result.q[four - options.degrees.begin()];
       const std::vector<double>& w4 = result.w[four - options.degrees.begin()];
-      result.fcc_fraction_joint = fraction_within_all(q4, w4, q6, windows.fcc_q4, windows.fcc_q6, -1, windows);
-      result.hcp_fraction_joint = fraction_within_all(q4, w4, q6, windows.hcp_q4, windows.hcp_q6, +1, windows);
+      result.fcc_fraction_joint = fraction_within_all(q4, w4, q6, windows.fcc_q4, windows.fcc_q6, -1, windows, described);
+      result.hcp_fraction_joint = fraction_within_all(q4, w4, q6, windows.hcp_q4, windows.hcp_q6, +1, windows, described);
     }
   }
   return result;
@@ -290,7 +312,9 @@ HexaticOrder compute_hexatic_order(const Packing& packing, const WeightedNeighbo
   result.local.assign(packing.size(), nan);
   Complex sum_of_local = 0;
   std::size_t defined = 0;
+  check_region(options.region, packing.size());
   for (std::size_t i = 0; i < packing.size(); ++i) {
+    if (!in_region(options.region, i)) continue;
     Complex psi = 0;
     const double weight = for_each_bond<2>(packing, neighbours, i, [&](double w, const Eigen::Vector2d& bond) {
       psi += w * std::polar(1.0, options.symmetry * std::atan2(bond.y(), bond.x()));

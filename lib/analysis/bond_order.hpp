@@ -2,6 +2,7 @@
 // Bond-orientational order: Steinhardt q_l and normalised w_l (3D), and the hexatic psi_n (2D).
 // Each takes a weighted neighbour list, so that the same code serves contacts, k nearest neighbours
 // and Voronoi neighbours weighted by facet area (Mickel et al. 2013).
+#include <cstdint>
 #include <vector>
 
 #include "analysis/contact_network.hpp"
@@ -14,8 +15,9 @@ namespace hardpack {
 // only in a box narrower than about two diameters) has no minimum-image direction and is left out.
 WeightedNeighbourList contact_neighbours(const ContactNetwork& network);
 
-// The k nearest neighbours of every particle (minimum image; ties by index). Throws
-// std::invalid_argument when the box is too small to hold k neighbours within half its shortest length.
+// The k nearest neighbours of every particle (minimum image along periodic axes; ties by index).
+// Throws std::invalid_argument when the box is too small to hold k neighbours within half its
+// shortest periodic length.
 WeightedNeighbourList nearest_neighbours(const Packing& packing, int k = 12);
 
 // Wigner 3j symbol (j1 j2 j3; m1 m2 m3) for integer arguments, from the Racah formula in long double
@@ -35,6 +37,10 @@ struct CrystalWindows {
 struct BondOrderOptions {
   std::vector<int> degrees{4, 6};  // the l values, each in [0, 12]
   CrystalWindows windows;
+  // The particles described (1 per particle; empty: all), e.g. the inner region of a walled packing
+  // (analysis/wall_profiles.hpp): the others get NaN, their bonds leave the global values, and the
+  // fractions are of the region's particles. Their neighbours may lie outside it.
+  std::vector<std::uint8_t> region;
 };
 
 // With q_lm(i) = sum_j w_ij Y_lm(n_ij) / sum_j w_ij:
@@ -65,6 +71,7 @@ BondOrder compute_bond_order(const Packing& packing, const WeightedNeighbourList
 
 struct HexaticOptions {
   int symmetry = 6;  // n of psi_n
+  std::vector<std::uint8_t> region;  // as BondOrderOptions::region
 };
 
 // psi_n(i) = sum_j w_ij exp(i n theta_ij) / sum_j w_ij for disks; local = |psi_n(i)| (NaN without

@@ -27,7 +27,7 @@ std::vector<Contact> close_pairs(const Packing& packing, double max_gap) {
 // Removes, until none is left, particles with fewer than d + 1 contacts to the particles still
 // present. Each particle enters the queue once and each contact is crossed twice: O(N + M).
 std::vector<std::uint8_t> find_rattlers(const Packing& packing, const std::vector<Contact>& contacts,
-                                        const std::vector<int>& coordination) {
+                                        const std::vector<int>& coordination, const std::vector<int>& wall_coordination) {
   const std::size_t n = packing.size();
   std::vector<std::size_t> first(n + 1, 0);
   for (const Contact& c : contacts) {
@@ -44,6 +44,7 @@ std::vector<std::uint8_t> find_rattlers(const Packing& packing, const std::vecto
 
   const int required = packing.dimension + 1;
   std::vector<int> remaining = coordination;
+  for (std::size_t i = 0; i < n; ++i) remaining[i] += wall_coordination[i];
   std::vector<std::uint8_t> rattler(n, 0);
   std::vector<std::uint32_t> queue;
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -82,14 +83,27 @@ ContactNetwork compute_contact_network(const Packing& packing, const ContactNetw
     ++network.coordination[c.i];
     ++network.coordination[c.j];
   }
-  network.rattler = find_rattlers(packing, network.contacts, network.coordination);
+  network.wall_coordination.assign(n, 0);
+  if (!packing.boundary.fully_periodic(packing.dimension)) {
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (const WallContact& wall :
+           packing.boundary.wall_contacts(packing.box, packing.position(i), packing.radii[i], options.gap_tolerance)) {
+        network.wall_contacts.push_back({i, wall.wall, wall.relative_gap});
+        ++network.wall_coordination[i];
+      }
+  }
+  network.rattler = find_rattlers(packing, network.contacts, network.coordination, network.wall_coordination);
   network.rattlers = static_cast<std::size_t>(std::count(network.rattler.begin(), network.rattler.end(), 1));
   network.backbone_particles = n - network.rattlers;
   network.backbone_contacts = static_cast<std::size_t>(
       std::count_if(network.contacts.begin(), network.contacts.end(),
                     [&](const Contact& c) { return !network.rattler[c.i] && !network.rattler[c.j]; }));
-  network.isostatic_contacts =
-      network.backbone_particles > 0 ? packing.dimension * (network.backbone_particles - 1) + 1 : 0;
+  network.backbone_wall_contacts = static_cast<std::size_t>(
+      std::count_if(network.wall_contacts.begin(), network.wall_contacts.end(),
+                    [&](const ParticleWallContact& c) { return !network.rattler[c.particle]; }));
+  const long required = static_cast<long>(packing.dimension * network.backbone_particles) -
+                        packing.boundary.free_rigid_motions(packing.dimension) + 1;
+  network.isostatic_contacts = network.backbone_particles > 0 ? static_cast<std::size_t>(std::max(required, 0L)) : 0;
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   network.mean_coordination = n > 0 ? 2.0 * network.contacts.size() / n : nan;
@@ -101,11 +115,13 @@ ContactNetwork compute_contact_network(const Packing& packing, const ContactNetw
 const char* rattler_rule_name(RattlerRule rule) { return rule == RattlerRule::once ? "once" : "iterative"; }
 
 RattlerClassification classify_rattlers(const Packing& packing, const ContactNetwork& network, RattlerRule rule) {
-  if (network.coordination.size() != packing.size() || network.rattler.size() != packing.size())
+  if (network.coordination.size() != packing.size() || network.rattler.size() != packing.size() ||
+      network.wall_coordination.size() != packing.size())
     throw std::invalid_argument("rattlers: the contact network must belong to the packing");
   RattlerClassification result{rule, network.rattler, network.rattlers};
   if (rule == RattlerRule::once) {
-    for (std::size_t p = 0; p < packing.size(); ++p) result.rattler[p] = network.coordination[p] < packing.dimension + 1;
+    for (std::size_t p = 0; p < packing.size(); ++p)
+      result.rattler[p] = network.coordination[p] + network.wall_coordination[p] < packing.dimension + 1;
     result.rattlers = static_cast<std::size_t>(std::count(result.rattler.begin(), result.rattler.end(), 1));
   }
   return result;

@@ -43,14 +43,23 @@ ChosenContactTolerance choose_contact_tolerance(const nlohmann::json& document, 
   return {default_contact_tolerance, "default (the packing file records none)"};
 }
 
-nlohmann::json isostaticity_to_json(const ContactNetwork& network, int dimension) {
-  const long excess = excess_contacts(network.backbone_contacts, network.isostatic_contacts);
-  return {{"backbone_particles", network.backbone_particles},
-          {"backbone_contacts", network.backbone_contacts},
-          {"required", network.isostatic_contacts},
-          {"excess_contacts", excess},
-          {"backbone", backbone_stability(network.backbone_particles, excess)},
-          {"frictional_required", frictional_isostatic_contacts(network.backbone_particles, dimension)}};
+nlohmann::json isostaticity_to_json(const ContactNetwork& network, int dimension, bool walled) {
+  const long excess =
+      excess_contacts(network.backbone_contacts + network.backbone_wall_contacts, network.isostatic_contacts);
+  nlohmann::json out = {{"backbone_particles", network.backbone_particles},
+                        {"backbone_contacts", network.backbone_contacts},
+                        {"required", network.isostatic_contacts},
+                        {"excess_contacts", excess},
+                        {"backbone", backbone_stability(network.backbone_particles, excess)},
+                        {"frictional_required", frictional_isostatic_contacts(network.backbone_particles, dimension)}};
+  if (walled) {
+    out["backbone_wall_contacts"] = network.backbone_wall_contacts;
+    out["wall_share_of_required"] =
+        network.isostatic_contacts > 0
+            ? nlohmann::json(static_cast<double>(network.backbone_wall_contacts) / static_cast<double>(network.isostatic_contacts))
+            : nlohmann::json(nullptr);
+  }
+  return out;
 }
 
 PackingReport report_packing(const Packing& packing, double gap_tolerance) {
@@ -70,7 +79,8 @@ PackingReport report_packing(const Packing& packing, double gap_tolerance) {
         {"backbone", finite_or_null(net.backbone_coordination)},
         {"isostatic_value", 2.0 * d},
         {"frictional_isostatic_value", d + 1.0}}},
-      {"isostatic", isostaticity_to_json(net, d)}};
+      {"isostatic", isostaticity_to_json(net, d, !packing.boundary.fully_periodic(d))}};
+  if (!packing.boundary.fully_periodic(d)) report.metrics["wall_contacts"] = net.wall_contacts.size();
   report.contacts = nlohmann::json::array();
   for (const Contact& c : net.contacts) report.contacts.push_back({c.i, c.j, c.gap});
   return report;

@@ -36,10 +36,12 @@ struct PackingReport {
 };
 
 // The "isostatic" object of packing metrics and analyze's contacts section (analysis/backbone_count.hpp):
-// backbone_particles N', backbone_contacts, required (d (N' - 1) + 1), excess_contacts (backbone
-// contacts - required), backbone ("hyperstatic", "isostatic", "hypostatic", "unjammed") and
-// frictional_required (N' (d + 1) / 2, the Z = d + 1 reference).
-nlohmann::json isostaticity_to_json(const ContactNetwork& network, int dimension);
+// backbone_particles N', backbone_contacts, required (ContactNetwork::isostatic_contacts: d (N' - 1)
+// + 1 in a periodic box), excess_contacts (backbone contacts, and wall contacts, - required),
+// backbone ("hyperstatic", "isostatic", "hypostatic", "unjammed") and frictional_required (N' (d + 1)
+// / 2, the Z = d + 1 reference). With walls also backbone_wall_contacts and wall_share_of_required
+// (their share of the required count).
+nlohmann::json isostaticity_to_json(const ContactNetwork& network, int dimension, bool walled);
 
 PackingReport report_packing(const Packing& packing, double gap_tolerance);
 

@@ -115,14 +115,16 @@ class PairSearch {
       for (const std::uint32_t i : size_class.members)
         size_class.longest_in_range = std::max(size_class.longest_in_range, own_reach(i));
       for (int a = 0; a < Dim; ++a) {
-        size_class.thin[a] = 2 * size_class.longest_in_range > box_[a];
+        // A walled axis has no images: never thin.
+        size_class.thin[a] = packing_.boundary.periodic[a] && 2 * size_class.longest_in_range > box_[a];
         size_class.thin_axes += size_class.thin[a];
       }
     }
   }
 
   // Cells at least as wide as the class's reach along its wide axes: a pair in range lies in the same
-  // or adjacent cells. Along an axis with fewer than three cells every cell is adjacent to every
+  // or adjacent cells (along a walled axis the first and last cells are adjacent too, which only
+  // offers pairs that the exact test, on unfolded separations there, rejects). Along an axis with fewer than three cells every cell is adjacent to every
   // other, whatever its width: two cells there cost nothing and keep the particles of each cell pair
   // closer in memory than one. One cell along a thin axis. More cells than about 2 members only cost
   // memory: capped, larger cells stay correct.
@@ -150,7 +152,8 @@ class PairSearch {
   IntVec<Dim> cell_containing(std::uint32_t i, const IntVec<Dim>& cells) const {
     IntVec<Dim> cell;
     for (int a = 0; a < Dim; ++a) {
-      const double x = wrap_into_box(packing_.position(i)[a], box_[a]);
+      const double coordinate = packing_.position(i)[a];
+      const double x = packing_.boundary.periodic[a] ? wrap_into_box(coordinate, box_[a]) : std::clamp(coordinate, 0.0, box_[a]);
       cell[a] = std::min(cells[a] - 1, static_cast<int>(x / box_[a] * cells[a]));
     }
     return cell;
@@ -182,7 +185,7 @@ class PairSearch {
       return;
     }
     Vec<Dim> separation = position(j) - position(i);
-    for (int a = 0; a < Dim; ++a) separation[a] = minimum_image(separation[a], box_[a]);
+    packing_.boundary.minimum_image(packing_.box, separation.data());
     consider(i, j, separation);
   }
 
@@ -244,9 +247,10 @@ class PairSearch {
   void consider_images(std::uint32_t i, std::uint32_t j, const std::array<bool, Dim>& thin) const {
     std::array<AxisImages, Dim> candidates;
     const double pair_reach = reach(i, j);
-    const Vec<Dim> base = position(j) - position(i);
+    Vec<Dim> base = position(j) - position(i);
+    packing_.boundary.minimum_image(packing_.box, base.data());
     for (int a = 0; a < Dim; ++a) {
-      const double nearest = minimum_image(base[a], box_[a]);
+      const double nearest = base[a];
       if (!thin[a]) {
         candidates[a].emplace_back(0, nearest);
         continue;
@@ -309,6 +313,13 @@ void search_pairs(const Packing& packing, double absolute, double relative, cons
 }  // namespace
 
 void check_periodic_packing(const Packing& packing, const char* caller) {
+  check_packing_arrays(packing, caller);
+  if (!packing.boundary.fully_periodic(packing.dimension))
+    throw std::invalid_argument(std::string(caller) +
+                                ": needs a periodic box; walls and containers are not yet supported here");
+}
+
+void check_packing_arrays(const Packing& packing, const char* caller) {
   const int d = packing.dimension;
   const std::string what(caller);
   if (d != 2 && d != 3) throw std::invalid_argument(what + ": dimension must be 2 or 3");
@@ -327,21 +338,21 @@ double relative_gap(const Packing& packing, std::uint32_t i, std::uint32_t j, co
 }
 
 void for_each_pair_within(const Packing& packing, double cutoff, const PairVisitor& visit) {
-  check_periodic_packing(packing, "pair search");
+  check_packing_arrays(packing, "pair search");
   if (!(cutoff > 0) || !std::isfinite(cutoff))
     throw std::invalid_argument("pair search: cutoff must be positive and finite, got " + std::to_string(cutoff));
   search_pairs<RangeTest::distance>(packing, cutoff, 0, visit);
 }
 
 void for_each_pair_below_gap(const Packing& packing, double max_gap, const PairVisitor& visit) {
-  check_periodic_packing(packing, "pair search");
+  check_packing_arrays(packing, "pair search");
   if (!(max_gap > -1) || !std::isfinite(max_gap))
     throw std::invalid_argument("pair search: max_gap must be finite and > -1, got " + std::to_string(max_gap));
   search_pairs<RangeTest::relative_gap>(packing, 0, max_gap, visit);
 }
 
 void for_each_pair_below_surface_gap(const Packing& packing, const SurfaceGapBound& bound, const PairVisitor& visit) {
-  check_periodic_packing(packing, "pair search");
+  check_packing_arrays(packing, "pair search");
   if (!(bound.absolute >= 0) || !std::isfinite(bound.absolute) || !(bound.relative > -1) || !std::isfinite(bound.relative))
     throw std::invalid_argument("pair search: the surface-gap bound needs a finite absolute part >= 0 and a finite "
                                 "relative part > -1, got " + std::to_string(bound.absolute) + " and " +

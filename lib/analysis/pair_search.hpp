@@ -1,6 +1,7 @@
 #pragma once
-// The pair search of the analyses, the certificate and the jamming finish: every pair of a periodic
-// packing, and every periodic image of a pair, closer than a distance, with a relative gap below a
+// The pair search of the analyses, the certificate and the jamming finish: every pair of a packing,
+// and every periodic image of a pair (along its periodic axes only: a walled axis has no images,
+// so no pair meets through a wall; packing.boundary), closer than a distance, with a relative gap below a
 // bound, or with a surface gap below a bound that may grow with the pair's contact distance.
 //
 // Cell lists by size class, so that wide size distributions stay linear in N: a particle's reach is
@@ -9,7 +10,7 @@
 // below those of class k - 1). Each class has its own grid. An axis at least twice as long as the
 // class's largest reach is wide: there a pair in range has one image in range, the minimum one, and
 // the grid has cells at least as wide as that reach (at most about 2 cells per member). An axis
-// shorter than twice that reach is thin (a slab, a tube): the grid has one cell along it and pairs
+// shorter than twice that reach is thin (a slab, a tube; only a periodic axis can be thin): the grid has one cell along it and pairs
 // meet through every image within reach along it, a particle with its own images included. A pair
 // meets in the grid of its larger member's class, in the same or an adjacent cell: a particle looks
 // for its partners in the grids of its own and every coarser class, 3^d cells each. Only a class thin
@@ -24,6 +25,11 @@ namespace hardpack {
 
 // Throws std::invalid_argument, naming the caller, unless the packing is 2D or 3D with one box length
 // per dimension, dimension coordinates per particle, and 32-bit particle indices.
+void check_packing_arrays(const Packing& packing, const char* caller);
+
+// check_packing_arrays, and periodic along every axis without a container: for the callers whose
+// rule assumes a periodic box (radial distributions, soft spheres, the jamming finish and the
+// certificate), which refuse walls saying so rather than answer as if the box were periodic.
 void check_periodic_packing(const Packing& packing, const char* caller);
 
 // Relative gap h = |s| / (r_i + r_j) - 1 of particles i and j at separation s (dimension values).

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "analysis/pair_search.hpp"
 #include "certify/sparse_lp.hpp"
 #include "core/cpu_time.hpp"
 #include "core/interrupt.hpp"
@@ -118,6 +119,7 @@ void require_no_deep_overlaps(const ContactNetwork& network) {
 }  // namespace
 
 JammingCertificate certify_jamming(const Packing& packing, const JammingCertificateOptions& options) {
+  check_periodic_packing(packing, "jamming certificate");  // walls are not yet constraints of its programs
   // The proof reads these too, so they are checked here, not only by the program that uses them.
   if (!(options.collective.displacement_bound > 0) ||
       !(options.collective.unjammed_fraction > 0 && options.collective.unjammed_fraction < 1) ||

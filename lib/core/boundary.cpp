@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/geometry.hpp"
+#include "core/number_format.hpp"
 
 namespace hardpack {
 namespace {
@@ -99,14 +100,11 @@ double Boundary::container_volume(std::span<const double> box) const {
   return ball_volume(static_cast<int>(box.size()), r);
 }
 
-void Boundary::minimum_image(std::span<const double> box, double* separation) const {
-  for (std::size_t a = 0; a < box.size(); ++a)
-    if (periodic[a]) separation[a] = hardpack::minimum_image(separation[a], box[a]);
-}
-
-void Boundary::wrap(std::span<const double> box, double* x) const {
-  for (std::size_t a = 0; a < box.size(); ++a)
-    if (periodic[a]) x[a] = wrap_into_box(x[a], box[a]);
+int Boundary::free_rigid_motions(int dimension) const {
+  int free = 0;
+  for (int a = 0; a < dimension; ++a) free += periodic[a] && !container_bounds(a);
+  if (container) free += container->shape == Container::Shape::cylinder || dimension == 2 ? 1 : 3;
+  return free;
 }
 
 void check_boundary(const Boundary& boundary, std::span<const double> box) {
@@ -128,9 +126,9 @@ void check_boundary(const Boundary& boundary, std::span<const double> box) {
     if (boundary.periodic[a])
       throw std::invalid_argument("the container bounds the box along " + axis_name(a) + ", which must then be walled");
     if (2 * container.radius > box[a])
-      throw std::invalid_argument("the container (diameter " + std::to_string(2 * container.radius) +
+      throw std::invalid_argument("the container (diameter " + format_number("%.10g", 2 * container.radius) +
                                   ") is larger than the box along " + axis_name(a) + " (length " +
-                                  std::to_string(box[a]) + ")");
+                                  format_number("%.10g", box[a]) + ")");
   }
 }
 

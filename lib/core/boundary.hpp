@@ -19,11 +19,14 @@
 // walls. The walls are therefore: the two planes of each walled axis the container does not bound,
 // and the container's surface.
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
 
 #include <boost/container/static_vector.hpp>
+
+#include "core/geometry.hpp"
 
 namespace hardpack {
 
@@ -80,10 +83,21 @@ struct Boundary {
   // cylinder, 4/3 pi R^3 for a sphere, pi R^2 for a disk). The packing fraction's denominator.
   double container_volume(std::span<const double> box) const;
   // Separation s (dimension values, in place) folded to its minimum image along the periodic axes
-  // only; along a walled axis it is left as it is.
-  void minimum_image(std::span<const double> box, double* separation) const;
+  // only; along a walled axis it is left as it is. Inline: the pair searches call it per pair.
+  void minimum_image(std::span<const double> box, double* separation) const {
+    for (std::size_t a = 0; a < box.size(); ++a)
+      if (periodic[a]) separation[a] = hardpack::minimum_image(separation[a], box[a]);
+  }
   // Position x (in place) wrapped into [0, L_a) along the periodic axes only.
-  void wrap(std::span<const double> box, double* x) const;
+  void wrap(std::span<const double> box, double* x) const {
+    for (std::size_t a = 0; a < box.size(); ++a)
+      if (periodic[a]) x[a] = wrap_into_box(x[a], box[a]);
+  }
+  // The rigid-body motions the boundary leaves free (zero modes of any frictionless packing in it):
+  // a translation along each periodic axis the container does not bound, and the rotations the
+  // container is symmetric under (a cylinder: 1, about its axis; a sphere: 1 in 2D, 3 in 3D). d in a
+  // periodic box.
+  int free_rigid_motions(int dimension) const;
 
   bool operator==(const Boundary&) const = default;
 };

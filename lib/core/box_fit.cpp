@@ -8,15 +8,18 @@ namespace hardpack {
 
 std::optional<BoxMisfit> find_box_misfit(const Packing& packing) {
   const auto largest = std::max_element(packing.radii.begin(), packing.radii.end());
-  const auto shortest = std::min_element(packing.box.begin(), packing.box.end());
-  if (largest == packing.radii.end() || shortest == packing.box.end()) return std::nullopt;
+  if (largest == packing.radii.end()) return std::nullopt;
+  int shortest = -1;
+  for (int a = 0; a < static_cast<int>(packing.box.size()); ++a)
+    if (packing.boundary.periodic[a] && (shortest < 0 || packing.box[a] < packing.box[shortest])) shortest = a;
+  if (shortest < 0) return std::nullopt;
   const double diameter = 2 * *largest;
   // Written so that NaN diameters and lengths fail too.
-  if (diameter <= *shortest * (1 + box_fit_round_off)) return std::nullopt;
+  if (diameter <= packing.box[shortest] * (1 + box_fit_round_off)) return std::nullopt;
   return BoxMisfit{.particle = static_cast<std::size_t>(largest - packing.radii.begin()),
                    .diameter = diameter,
-                   .axis = static_cast<int>(shortest - packing.box.begin()),
-                   .length = *shortest};
+                   .axis = shortest,
+                   .length = packing.box[shortest]};
 }
 
 std::string describe_box_misfit(const BoxMisfit& misfit, const std::string& where) {
@@ -25,6 +28,25 @@ std::string describe_box_misfit(const BoxMisfit& misfit, const std::string& wher
   text << "particle " << misfit.particle << (where.empty() ? "" : " (" + where + ")") << ", diameter "
        << misfit.diameter << ", is wider than the box along " << "xyz"[misfit.axis] << " (length " << misfit.length
        << "): it would overlap its own periodic image";
+  return text.str();
+}
+
+std::optional<WallCrossing> find_wall_crossing(const Packing& packing) {
+  if (packing.boundary.fully_periodic(packing.dimension)) return std::nullopt;
+  for (std::size_t i = 0; i < packing.size(); ++i) {
+    const WallContacts crossed =
+        packing.boundary.wall_contacts(packing.box, packing.position(i), packing.radii[i], -box_fit_round_off);
+    if (!crossed.empty()) return WallCrossing{i, crossed.front()};
+  }
+  return std::nullopt;
+}
+
+std::string describe_wall_crossing(const Packing& packing, const WallCrossing& crossing, const std::string& where) {
+  std::ostringstream text;
+  text.precision(6);
+  text << "particle " << crossing.particle << (where.empty() ? "" : " (" + where + ")") << ", radius "
+       << packing.radii[crossing.particle] << ", crosses the wall " << wall_name(crossing.wall.wall) << " (relative gap "
+       << crossing.wall.relative_gap << ")";
   return text.str();
 }
 

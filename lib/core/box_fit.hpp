@@ -1,5 +1,6 @@
 #pragma once
-// Whether particles fit their periodic box. Along a periodic axis of length L a particle of diameter
+// Whether particles fit their box along its periodic axes (walls are the boundary's: a particle
+// between them is checked by Boundary::penetrates). Along a periodic axis of length L a particle of diameter
 // sigma is at distance L from its own image, so it overlaps itself when sigma > L. A packing whose
 // largest diameter exceeds its shortest box length by more than round-off (relative
 // box_fit_round_off) is no hard-particle packing: the packing readers refuse it (io/packing_json,
@@ -15,7 +16,7 @@ namespace hardpack {
 
 inline constexpr double box_fit_round_off = 1e-9;
 
-// The largest particle and the shortest box length, when the one does not fit the other.
+// The largest particle and the shortest periodic box length, when the one does not fit the other.
 struct BoxMisfit {
   std::size_t particle = 0;
   double diameter = 0;
@@ -29,6 +30,18 @@ std::optional<BoxMisfit> find_box_misfit(const Packing& packing);
 // "particle 7 (diameter 2000) is wider than the box along z (length 5.6): it would overlap its own
 // periodic image", with `where` (e.g. "line 12") after the particle's index when not empty.
 std::string describe_box_misfit(const BoxMisfit& misfit, const std::string& where = "");
+
+// The first particle (in index order) that crosses a wall of the packing's boundary by more than
+// box_fit_round_off of its radius (relative gap below -box_fit_round_off, core/boundary.hpp), with
+// the wall it crosses: the packing readers refuse it.
+struct WallCrossing {
+  std::size_t particle = 0;
+  WallContact wall;
+};
+std::optional<WallCrossing> find_wall_crossing(const Packing& packing);
+
+// "particle 7 (radius 0.5) crosses the wall z_low (relative gap -0.2)", with `where` as above.
+std::string describe_wall_crossing(const Packing& packing, const WallCrossing& crossing, const std::string& where = "");
 
 // The largest diameter that a particle of diameter sigma_0 in a box at packing fraction phi_0 can
 // reach when every diameter grows by the same factor s, as in LS and MC growth: the packing fraction

@@ -15,7 +15,8 @@ constexpr std::uint64_t mix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-enum class RandomStream : std::uint64_t { radii = 1, positions = 2, velocities = 3, monte_carlo = 4, trial = 5, directions = 6 };
+enum class RandomStream : std::uint64_t { radii = 1, positions = 2, velocities = 3, monte_carlo = 4, trial = 5, directions = 6,
+                                        insertion = 7 };
 
 constexpr std::uint64_t stream_seed(std::uint64_t seed, RandomStream stream, std::uint64_t index = 0) {
   return mix64(mix64(seed) ^ mix64(static_cast<std::uint64_t>(stream) * 0x100000001b3ULL + index));

@@ -95,6 +95,12 @@ void refuse(const std::string& option, const std::string& reason) { throw Valida
 
 ImportedPacking import_packing(const std::string& path, PackingFormat format, const ReadOptions& options) {
   ImportedPacking imported = read_packing(path, format, options);
+  if (const auto crossing = find_wall_crossing(imported.packing))
+    throw ValidationError(path + ": " +
+                          describe_wall_crossing(imported.packing, *crossing, imported.where(crossing->particle)) +
+                          (format == PackingFormat::lammps_dump
+                               ? " (a shrink-wrapped boundary, s or m, bounds the atoms' centres, not the walls)"
+                               : ""));
   if (const auto misfit = find_box_misfit(imported.packing))
     throw ValidationError(path + ": " + describe_box_misfit(*misfit, imported.where(misfit->particle)));
   if (options.scale != 1) scale_lengths(imported.packing, options.scale);
@@ -129,6 +135,17 @@ void check_no_overlaps(const ImportedPacking& imported, const std::string& path,
 }
 
 void export_packing(const std::string& path, PackingFormat format, const Packing& packing, const WriteOptions& options) {
+  // Formats that cannot say what bounds the packing would lose it.
+  const bool holds_walls = format == PackingFormat::json || format == PackingFormat::lammps_data ||
+                           format == PackingFormat::lammps_dump;
+  const bool holds_container = format == PackingFormat::json || format == PackingFormat::lammps_data;
+  if (!holds_walls && !packing.boundary.fully_periodic(packing.dimension))
+    throw ValidationError(path + ": " + packing_format_name(format) +
+                          " files hold periodic packings only, and this one has walls: write json, lammps-data or "
+                          "lammps-dump");
+  if (!holds_container && packing.boundary.container)
+    throw ValidationError(path + ": " + packing_format_name(format) +
+                          " files cannot hold the packing's container: write json or lammps-data");
   switch (format) {
     case PackingFormat::json: {
       nlohmann::json document = packing_to_json(packing);

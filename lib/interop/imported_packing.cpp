@@ -22,6 +22,15 @@ std::optional<std::string> ImportedPacking::append(const double* x, double radiu
   for (int a = 0; a < packing.dimension; ++a) {
     const double length = packing.box[a];
     double coordinate = x[a];
+    if (!packing.boundary.periodic[a]) {
+      if (!(coordinate >= 0 && coordinate <= length)) {
+        packing.positions.resize(first);
+        return std::string(1, axis_names[a]) + " = " + format_double(coordinate) + " lies outside the walls at 0 and " +
+               format_double(length) + " (relative to the box's lower corner; the axis is not periodic)";
+      }
+      packing.positions.push_back(coordinate);
+      continue;
+    }
     if (wrap) coordinate = wrap_into_box(coordinate, length);
     if (!(coordinate >= 0 && coordinate < length)) {
       packing.positions.resize(first);
@@ -95,6 +104,7 @@ ImportedPacking packing_from_records(const std::vector<ParticleRecord>& records,
   ImportedPacking result;
   result.packing.dimension = flat ? 2 : 3;
   result.packing.box = box_lengths(bounds, result.packing.dimension, path, options, result.warnings);
+  for (int a = 0; a < result.packing.dimension; ++a) result.packing.boundary.periodic[a] = bounds.periodic[a];
   result.packing.positions.reserve(records.size() * result.packing.dimension);
   result.packing.radii.reserve(records.size());
   result.ids.reserve(records.size());

@@ -41,7 +41,9 @@ struct ImportedPacking {
   std::string where(std::size_t particle) const;
 
   // Appends a particle at x (box-relative, dimension values, the origin already subtracted). Returns
-  // an error message when the radius is not > 0 or, without wrapping, a coordinate lies outside [0, L).
+  // an error message when the radius is not > 0, when a coordinate along a periodic axis lies outside
+  // [0, L) without wrapping, or when one along a walled axis (packing.boundary) lies outside [0, L]
+  // (never wrapped).
   std::optional<std::string> append(const double* x, double radius, std::uint64_t origin, bool wrap);
 };
 
@@ -59,9 +61,11 @@ struct ParticleRecord {
 void sort_by_id(std::vector<ParticleRecord>& records, const std::string& path, const std::string& id_name);
 
 // The box [lo, hi) per axis, and for LAMMPS files the bounds' text and line, which tell how
-// precisely the file wrote them (an empty text: not known).
+// precisely the file wrote them (an empty text: not known), and whether each axis is periodic (a
+// non-periodic one has hard walls at lo and hi).
 struct BoxBounds {
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  bool periodic[3] = {true, true, true};
   std::string lo_text[3], hi_text[3];
   std::uint64_t line[3] = {0, 0, 0};
 };
@@ -72,7 +76,7 @@ struct BoxBounds {
 // options.box, when given, replaces each length hi - lo and must agree with it to the written
 // digits: |L - (hi - lo)| <= half_unit(lo) + half_unit(hi) (plus 4 ulp); bounds without their text
 // (extended XYZ) refuse it. Without it, bounds that are not written at full precision leave a
-// warning that says to pass --box.
+// warning that says to pass --box. The packing's boundary is periodic along bounds.periodic.
 ImportedPacking packing_from_records(const std::vector<ParticleRecord>& records, const BoxBounds& bounds,
                                      const std::string& path, const ReadOptions& options);
 

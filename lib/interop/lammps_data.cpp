@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <optional>
+#include <stdexcept>
 
 #include "interop/text_lines.hpp"
 
@@ -83,13 +85,62 @@ std::vector<ParticleRecord> read_atoms(TextLines& lines, std::uint64_t count) {
   return atoms;
 }
 
+// The boundary and container that hardpack writes into its title line ("... (boundary p p f,
+// container cylinder z 3.5), ..."), or none for a title that another program wrote.
+std::optional<Boundary> boundary_of_title(const TextLines& lines) {
+  const std::string& title = lines.line();
+  if (!title.starts_with("LAMMPS data file from hardpack:")) return std::nullopt;
+  const std::size_t open = title.find("(boundary ");
+  const std::size_t close = title.find(')', open);
+  if (open == std::string::npos || close == std::string::npos) return std::nullopt;
+  const auto fields = split_fields(std::string_view(title).substr(open + 1, close - open - 1), " ,");
+  Boundary boundary;
+  if (fields.size() < 4) lines.fail("hardpack's title must give three boundary flags after 'boundary'");
+  for (int a = 0; a < 3; ++a) {
+    if (fields[1 + a] != "p" && fields[1 + a] != "f") lines.fail("hardpack's title: boundary flags must be p or f");
+    boundary.periodic[a] = fields[1 + a] == "p";
+  }
+  for (std::size_t k = 4; k < fields.size(); ++k) {
+    if (fields[k] != "container") continue;
+    Container container;
+    const bool cylinder = k + 1 < fields.size() && fields[k + 1] == "cylinder";
+    if (cylinder && k + 3 < fields.size() && fields[k + 2].size() == 1 && fields[k + 2][0] >= 'x' && fields[k + 2][0] <= 'z') {
+      container.shape = Container::Shape::cylinder;
+      container.axis = fields[k + 2][0] - 'x';
+      container.radius = lines.to_number(fields[k + 3], "the container's radius");
+    } else if (k + 2 < fields.size() && fields[k + 1] == "sphere") {
+      container.radius = lines.to_number(fields[k + 2], "the container's radius");
+    } else {
+      lines.fail("hardpack's title: expected 'container cylinder AXIS R' or 'container sphere R'");
+    }
+    boundary.container = container;
+  }
+  return boundary;
+}
+
 }  // namespace
+
+std::string lammps_boundary_flags(const Packing& packing, const std::string& periodic, const std::string& walled) {
+  std::string flags;
+  for (int a = 0; a < 3; ++a)
+    flags += (a ? " " : "") + (a >= packing.dimension || packing.boundary.periodic[a] ? periodic : walled);
+  return flags;
+}
 
 std::string lammps_data_text(const Packing& packing, const LammpsDataOptions& options) {
   const bool flat = packing.dimension == 2;
+  const Boundary& boundary = packing.boundary;
+  std::string container;
+  if (boundary.container)
+    container = boundary.container->shape == Container::Shape::cylinder
+                    ? ", container cylinder " + std::string(1, "xyz"[boundary.container->axis]) + " " +
+                          format_double(boundary.container->radius)
+                    : ", container sphere " + format_double(boundary.container->radius);
   std::string text = "LAMMPS data file from hardpack: " + std::string(flat ? "2D packing of " : "3D packing of ") +
-                     std::to_string(packing.size()) + (flat ? " disks" : " spheres") +
-                     ", periodic box (boundary p p p" + (flat ? ", dimension 2" : "") + "), atom_style sphere\n\n";
+                     std::to_string(packing.size()) + (flat ? " disks" : " spheres") + ", " +
+                     (boundary.fully_periodic(packing.dimension) ? "periodic" : "walled") + " box (boundary " +
+                     lammps_boundary_flags(packing, "p", "f") + (flat ? ", dimension 2" : "") + container +
+                     "), atom_style sphere\n\n";
   text += std::to_string(packing.size()) + " atoms\n1 atom types\n\n";
   static const char* const bounds[3] = {"xlo xhi", "ylo yhi", "zlo zhi"};
   for (int a = 0; a < 3; ++a) {
@@ -112,6 +163,9 @@ ImportedPacking read_lammps_data(const std::string& path, const ReadOptions& opt
   TextLines lines(path);
   lines.require_next("a title line");
   Header header;
+  const std::optional<Boundary> titled = boundary_of_title(lines);
+  if (titled)
+    for (int a = 0; a < 3; ++a) header.bounds.periodic[a] = titled->periodic[a];
   std::vector<ParticleRecord> atoms;
   bool has_atoms_section = false;
   while (lines.next()) {
@@ -147,7 +201,16 @@ ImportedPacking read_lammps_data(const std::string& path, const ReadOptions& opt
   if (atoms.empty()) fail_at_line(path, lines.number(), "the file holds no atoms");
 
   sort_by_id(atoms, path, "atom-ID");
-  return packing_from_records(atoms, header.bounds, path, options);
+  ImportedPacking imported = packing_from_records(atoms, header.bounds, path, options);
+  if (titled && titled->container) {
+    imported.packing.boundary.container = titled->container;
+    try {
+      check_boundary(imported.packing.boundary, imported.packing.box);
+    } catch (const std::invalid_argument& error) {
+      fail_at_line(path, 1, std::string("the title's container: ") + error.what());
+    }
+  }
+  return imported;
 }
 
 }  // namespace hardpack

@@ -1,8 +1,12 @@
 #pragma once
 // LAMMPS data files for atom_style sphere ("atom-ID atom-type diameter density x y z"), which LAMMPS
-// and LIGGGHTS read with read_data. The box is [0, L) on each axis; a data file cannot say that it is
-// periodic, so the title line says to use "boundary p p p". 2D packings are written for
-// "dimension 2": z = 0 and z bounds -0.5 0.5.
+// and LIGGGHTS read with read_data. The box is [0, L) on each axis; a data file cannot say whether it
+// is periodic, so the title line says which boundary command to use: "boundary p p p", or f along
+// walled axes ("boundary p p f"), and a container after it ("container cylinder z 3.5", "container
+// sphere 4": centred on the box; LAMMPS needs a wall for it, e.g. fix wall/region on a region
+// cylinder). read_lammps_data takes the boundary and container back from a title hardpack wrote
+// ("LAMMPS data file from hardpack: ..."); any other file is read as periodic. 2D packings are
+// written for "dimension 2": z = 0 and z bounds -0.5 0.5, periodic along z as LAMMPS requires.
 #include <string>
 
 #include "core/packing.hpp"
@@ -17,6 +21,10 @@ struct LammpsDataOptions {
 };
 
 std::string lammps_data_text(const Packing& packing, const LammpsDataOptions& options);
+
+// LAMMPS's boundary flags of the packing's three axes, joined by spaces: `periodic` or `walled` per
+// axis (z of a 2D packing is periodic): "p p f" for a data file's title, "pp pp ff" for a dump.
+std::string lammps_boundary_flags(const Packing& packing, const std::string& periodic, const std::string& walled);
 
 // Reads the header (atoms, box bounds; a triclinic tilt is rejected) and the Atoms section (style
 // sphere, image flags ignored), ordered by atom ID; Velocities and Masses are skipped.

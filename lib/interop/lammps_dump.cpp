@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "interop/dump_items.hpp"
+#include "interop/lammps_data.hpp"
 #include "interop/text_lines.hpp"
 
 namespace hardpack {
@@ -19,11 +20,18 @@ struct Snapshot {
 BoxBounds read_box_bounds(TextLines& lines, const std::vector<std::string_view>& flags) {
   if (std::find(flags.begin(), flags.end(), "xy") != flags.end()) lines.fail("triclinic boxes (xy xz yz tilt) are not supported");
   if (flags.size() != 3) lines.fail("expected three boundary flags after BOX BOUNDS, such as 'pp pp pp'");
-  for (int a = 0; a < 3; ++a)
-    if (flags[a] != "pp")
-      lines.fail("boundary '" + std::string(flags[a]) + "' along " + "xyz"[a] +
-                 ": hardpack packings are periodic in every direction (expected 'pp')");
   BoxBounds bounds;
+  // LAMMPS's flags per axis: pp periodic; otherwise two of f (fixed), s (shrink-wrapped), m
+  // (shrink-wrapped with a minimum) for the lower and upper bound: walls at the bounds.
+  for (int a = 0; a < 3; ++a) {
+    const std::string_view flag = flags[a];
+    const auto walled = [](char c) { return c == 'f' || c == 's' || c == 'm'; };
+    if (flag == "pp") continue;
+    if (flag.size() != 2 || !walled(flag[0]) || !walled(flag[1]))
+      lines.fail("boundary '" + std::string(flag) + "' along " + "xyz"[a] +
+                 ": expected 'pp' (periodic) or two of f, s, m (walls at the bounds)");
+    bounds.periodic[a] = false;
+  }
   for (int a = 0; a < 3; ++a) {
     const std::string axis(1, "xyz"[a]);
     lines.require_next(axis + "lo " + axis + "hi");
@@ -88,7 +96,8 @@ ImportedPacking read_atoms(TextLines& lines, const std::vector<std::string_view>
 
 std::string lammps_dump_text(const Packing& packing) {
   const bool flat = packing.dimension == 2;
-  std::string text = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n" + std::to_string(packing.size()) + "\nITEM: BOX BOUNDS pp pp pp\n";
+  std::string text = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n" + std::to_string(packing.size()) + "\nITEM: BOX BOUNDS " +
+                     lammps_boundary_flags(packing, "pp", "ff") + "\n";
   for (int a = 0; a < 2; ++a) text += "0 " + format_double(packing.box[a]) + "\n";
   text += flat ? "-0.5 0.5\n" : "0 " + format_double(packing.box[2]) + "\n";
   text += "ITEM: ATOMS id type x y z radius\n";

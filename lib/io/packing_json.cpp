@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/boundary_json.hpp"
 #include "core/box_fit.hpp"
 #include "io/atomic_file.hpp"
 #include "scene/scene.hpp"
@@ -64,19 +65,26 @@ void require_equal(const json& document, const std::string& key, const T& expect
   if (value != json(expected)) reject(key, "must be " + json(expected).dump(), value);
 }
 
-std::vector<double> box_from_json(const json& box, int dimension) {
-  const json& lengths = array_of(member(box, "box", "lengths"), "box.lengths", dimension);
-  const json& periodic = array_of(member(box, "box", "periodic"), "box.periodic", dimension);
-  std::vector<double> result;
+// box.lengths and box.periodic, and the container (optional) with its checks (core/boundary.hpp).
+void box_from_json(const json& document, Packing& packing) {
+  const json& box = member(document, "", "box");
+  const json& lengths = array_of(member(box, "box", "lengths"), "box.lengths", packing.dimension);
+  const json& periodic = array_of(member(box, "box", "periodic"), "box.periodic", packing.dimension);
   for (std::size_t a = 0; a < lengths.size(); ++a) {
     const std::string path = entry_path("box.lengths", a);
     const double length = finite_number(lengths[a], path);
     if (!(length > 0)) reject(path, "must be > 0", lengths[a]);
-    result.push_back(length);
+    packing.box.push_back(length);
     if (!periodic[a].is_boolean()) reject(entry_path("box.periodic", a), "must be a boolean", periodic[a]);
-    if (!periodic[a].get<bool>()) reject("box.periodic", "only periodic boxes are supported", periodic);
+    packing.boundary.periodic[a] = periodic[a].get<bool>();
   }
-  return result;
+  if (const auto container = document.find("container"); container != document.end())
+    packing.boundary.container = read_container(json_fields::ObjectReader(*container, "container"), packing.dimension);
+  try {
+    check_boundary(packing.boundary, packing.box);
+  } catch (const std::invalid_argument& error) {
+    throw ValidationError(std::string(packing.boundary.container ? "container" : "box") + ": " + error.what());
+  }
 }
 
 std::vector<double> radii_from_json(const json& particles) {
@@ -93,7 +101,10 @@ std::vector<double> radii_from_json(const json& particles) {
   return result;
 }
 
-std::vector<double> positions_from_json(const json& particles, const std::vector<double>& box, std::size_t count) {
+// Along a periodic axis in [0, L); along a walled one in [0, L].
+std::vector<double> positions_from_json(const json& particles, const Packing& packing) {
+  const std::vector<double>& box = packing.box;
+  const std::size_t count = packing.radii.size();
   const json& positions = member(particles, "particles", "positions");
   if (!positions.is_array()) reject("particles.positions", "must be an array", positions);
   if (positions.size() != count)
@@ -107,7 +118,9 @@ std::vector<double> positions_from_json(const json& particles, const std::vector
     for (std::size_t a = 0; a < box.size(); ++a) {
       const std::string component = entry_path(path, a);
       const double x = finite_number(position[a], component);
-      if (!(x >= 0 && x < box[a])) reject(component, "must lie in [0, L) with L = " + json(box[a]).dump(), position[a]);
+      if (packing.boundary.periodic[a] ? !(x >= 0 && x < box[a]) : !(x >= 0 && x <= box[a]))
+        reject(component, std::string("must lie in ") + (packing.boundary.periodic[a] ? "[0, L)" : "[0, L] (walled)") +
+                              " with L = " + json(box[a]).dump(), position[a]);
       result.push_back(x);
     }
   }
@@ -152,13 +165,17 @@ json packing_to_json(const Packing& packing) {
   json positions = json::array();
   for (std::size_t i = 0; i < packing.size(); ++i)
     positions.push_back(std::vector<double>(packing.position(i), packing.position(i) + packing.dimension));
-  return {
+  json document = {
       {"format", format_name},
       {"version", format_version},
       {"dimension", packing.dimension},
-      {"box", {{"lengths", packing.box}, {"periodic", std::vector<bool>(packing.box.size(), true)}}},
+      {"box", {{"lengths", packing.box},
+               {"periodic", std::vector<bool>(packing.boundary.periodic.begin(),
+                                              packing.boundary.periodic.begin() + packing.dimension)}}},
       {"particles", {{"positions", std::move(positions)}, {"radii", packing.radii}}},
   };
+  if (packing.boundary.container) document["container"] = container_to_json(*packing.boundary.container);
+  return document;
 }
 
 Packing packing_from_json(const json& document) {
@@ -170,10 +187,13 @@ Packing packing_from_json(const json& document) {
 
   Packing packing;
   packing.dimension = dimension.get<int>();
-  packing.box = box_from_json(member(document, "", "box"), packing.dimension);
+  box_from_json(document, packing);
   const json& particles = member(document, "", "particles");
   packing.radii = radii_from_json(particles);
-  packing.positions = positions_from_json(particles, packing.box, packing.radii.size());
+  packing.positions = positions_from_json(particles, packing);
+  if (const auto crossing = find_wall_crossing(packing))
+    throw ValidationError(entry_path("particles.positions", crossing->particle) + ": " +
+                          describe_wall_crossing(packing, *crossing));
   if (const auto misfit = find_box_misfit(packing))
     throw ValidationError(entry_path("particles.radii", misfit->particle) + ": " + describe_box_misfit(*misfit));
   return packing;

@@ -9,14 +9,17 @@
 
 namespace hardpack {
 
-// The document's "format", "version", "dimension", "box" and "particles" members; callers add
+// The document's "format", "version", "dimension", "box" (lengths, periodic per axis) and
+// "particles" members, and "container" when there is one (core/boundary_json.hpp); callers add
 // "scene", "metrics", "contacts" and "provenance".
 nlohmann::json packing_to_json(const Packing& packing);
 
 // Reads a packing document, validating it: wrong format or version, missing or mistyped fields, a
-// dimension other than 2 or 3, box lengths <= 0, N = 0, radii <= 0, non-finite numbers, positions
-// outside [0, L) and a particle wider than the box (core/box_fit.hpp) are rejected with a
-// ValidationError naming the field.
+// dimension other than 2 or 3, box lengths <= 0, a container that check_boundary refuses, N = 0,
+// radii <= 0, non-finite numbers, positions outside [0, L) (along a walled axis [0, L]), a particle
+// through a wall by more than box_fit_round_off of its radius and a particle wider than a periodic
+// box length (core/box_fit.hpp) are rejected with a ValidationError naming the field. Files written
+// before walls (every axis periodic, no container) read as before.
 Packing packing_from_json(const nlohmann::json& document);
 
 // A packing file as read (load_json): its whole document, with the members callers added (metrics,

@@ -1,6 +1,8 @@
 #include "protocols/make_packing.hpp"
 
 #include "core/random.hpp"
+#include "core/validation_error.hpp"
+#include "scene/scene_names.hpp"
 
 namespace hardpack {
 
@@ -82,6 +84,12 @@ const LsCheckpoint* PackingRun::checkpoint() const {
 }
 
 PackingRun make_packing(const Scene& scene, const ProtocolHooks& hooks) {
+  // The scene reads walls and containers; no protocol runs them yet. Never run such a scene as periodic.
+  if (!scene.boundary.fully_periodic(scene.dimension))
+    throw ValidationError(std::string(scene.boundary.container ? "container" : "box.periodic") +
+                          ": walls and containers are not yet supported by the " +
+                          std::string(scene_names::name_of(scene.protocol, scene_names::protocols)) +
+                          " protocol (its engine runs periodic boxes only)");
   switch (scene.protocol) {
     case Scene::ProtocolKind::ls:
     case Scene::ProtocolKind::nve:

@@ -5,6 +5,8 @@
 #include <functional>
 #include <iomanip>
 #include <ios>
+#include <limits>
+#include <numbers>
 #include <numeric>
 #include <sstream>
 
@@ -51,17 +53,41 @@ std::vector<double> make_relative_radii(const Scene& scene) {
   return radii;
 }
 
+namespace {
+
+double particle_volume(const Scene& scene, const std::vector<double>& radii) {
+  return std::accumulate(radii.begin(), radii.end(), 0.0,
+                         [&](double sum, double r) { return sum + ball_volume(scene.dimension, r); });
+}
+
+}  // namespace
+
+bool packing_fraction_follows_from_box(const Scene& scene) {
+  const auto& container = scene.boundary.container;
+  return !scene.lengths.empty() || (container && container->shape == Container::Shape::sphere);
+}
+
 std::vector<double> box_lengths(const Scene& scene, const std::vector<double>& radii, double packing_fraction) {
-  const double particle_volume = std::accumulate(
-      radii.begin(), radii.end(), 0.0, [&](double sum, double r) { return sum + ball_volume(scene.dimension, r); });
+  if (!scene.lengths.empty()) return scene.lengths;
+  if (const auto& container = scene.boundary.container) {
+    std::vector<double> lengths(scene.dimension, 2 * container->radius);
+    if (container->shape == Container::Shape::cylinder)
+      lengths[container->axis] =
+          particle_volume(scene, radii) / packing_fraction / (std::numbers::pi * container->radius * container->radius);
+    return lengths;
+  }
   std::vector<double> lengths = box_aspect(scene);
   const double aspect_volume = std::accumulate(lengths.begin(), lengths.end(), 1.0, std::multiplies<>());
-  const double scale = std::pow(particle_volume / packing_fraction / aspect_volume, 1.0 / scene.dimension);
+  const double scale = std::pow(particle_volume(scene, radii) / packing_fraction / aspect_volume, 1.0 / scene.dimension);
   for (double& length : lengths) length *= scale;
   return lengths;
 }
 
 double box_packing_fraction(const Scene& scene) {
+  if (packing_fraction_follows_from_box(scene)) {
+    const std::vector<double> radii = make_relative_radii(scene);
+    return particle_volume(scene, radii) / scene.boundary.container_volume(box_lengths(scene, radii, 1.0));
+  }
   if (scene.protocol == Scene::ProtocolKind::ls) return scene.ls.initial_packing_fraction;
   if (scene.protocol == Scene::ProtocolKind::nve) return scene.nve.packing_fraction;
   if (scene.protocol == Scene::ProtocolKind::soft)
@@ -74,7 +100,10 @@ double box_packing_fraction(const Scene& scene) {
 void check_box_holds_growth(const Scene& scene) {
   const std::vector<double> radii = make_relative_radii(scene);
   const double packing_fraction = box_packing_fraction(scene);
-  const std::vector<double> lengths = box_lengths(scene, radii, packing_fraction);
+  std::vector<double> lengths = box_lengths(scene, radii, packing_fraction);
+  // Walled axes have no images: only the periodic ones must hold the growth.
+  for (int a = 0; a < scene.dimension; ++a)
+    if (!scene.boundary.periodic[a]) lengths[a] = std::numeric_limits<double>::infinity();
   const double largest = 2 * *std::ranges::max_element(radii);
   const double needed = largest_reachable_diameter(largest, packing_fraction, scene.dimension);
   const auto shortest = std::ranges::min_element(lengths);

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/boundary.hpp"
 #include "core/validation_error.hpp"
 
 namespace hardpack {
@@ -129,6 +130,12 @@ struct Scene {
   std::size_t count = 0;
   SizeDistribution distribution;
   std::vector<double> aspect;  // box aspect ratios, one per dimension (all 1 by default)
+  // box.periodic and container (core/boundary.hpp; the container's radius in initial mean
+  // diameters). Fully periodic by default.
+  Boundary boundary;
+  // box.lengths in initial mean diameters; empty: the box follows from the protocol's packing
+  // fraction (scene/initial_conditions.hpp, box_lengths).
+  std::vector<double> lengths;
   enum class ProtocolKind { ls, mc, nve, soft };
   ProtocolKind protocol = ProtocolKind::ls;
   LsProtocol ls;    // protocol ls

@@ -1,4 +1,5 @@
 // Reading a scene file: the schema of every key, its default and its range (parse_scene).
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -6,6 +7,7 @@
 #include "core/json_fields.hpp"
 #include "scene/initial_conditions.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_box_reader.hpp"
 #include "scene/scene_names.hpp"
 
 namespace hardpack {
@@ -60,24 +62,6 @@ SizeDistribution read_distribution(const ObjectReader& reader, std::size_t count
     }
   }
   return distribution;
-}
-
-std::vector<double> read_aspect(const ObjectReader& box, int dimension) {
-  const json* value = box.find("aspect");
-  if (!value) return std::vector<double>(dimension, 1.0);
-  const std::string path = box.path_of("aspect");
-  if (!value->is_array() || value->size() != static_cast<std::size_t>(dimension))
-    fail(path, "must be an array of " + std::to_string(dimension) + " numbers > 0 (one per dimension)", *value);
-  return read_positive_array(*value, path);
-}
-
-void read_box(const ObjectReader& box, Scene& scene) {
-  box.allow_only({"periodic", "aspect"});
-  if (const json* periodic = box.find("periodic")) {
-    if (!periodic->is_boolean()) fail(box.path_of("periodic"), "must be true", *periodic);
-    if (!periodic->get<bool>()) fail(box.path_of("periodic"), "only periodic boxes are supported", *periodic);
-  }
-  scene.aspect = read_aspect(box, scene.dimension);
 }
 
 StopCriteria read_stop(const ObjectReader& reader) {
@@ -258,11 +242,72 @@ OutputOptions read_output(const ObjectReader& reader) {
   return output;
 }
 
+// The protocol key that gives the initial packing fraction, when the scene file gives it.
+const char* given_packing_fraction_key(const ObjectReader& root) {
+  const json* protocol = root.find("protocol");
+  if (!protocol || !protocol->is_object()) return nullptr;
+  for (const char* key : {"initial_packing_fraction", "packing_fraction"})
+    if (protocol->contains(key)) return key;
+  return nullptr;
+}
+
+// The highest initial packing fraction the scene's protocol starts from (its key's range).
+double max_start_packing_fraction(const Scene& scene) {
+  switch (scene.protocol) {
+    case Scene::ProtocolKind::nve:
+      return max_nve_packing_fraction(scene.dimension);
+    case Scene::ProtocolKind::soft:
+      return 1;
+    default:
+      return max_initial_packing_fraction(scene.dimension);
+  }
+}
+
+// What the box and the container imply for the start: the packing fraction set once (by the
+// protocol, or by box.lengths or a sphere container), within the protocol's range and, with walls,
+// what random insertion reaches; walls only for the event-driven protocols; a container or a
+// walled axis wider than the largest particle.
+void check_initial_packing_fraction(const ObjectReader& root, const Scene& scene) {
+  const bool walled = !scene.boundary.fully_periodic(scene.dimension);
+  const std::string box_key = scene.lengths.empty() ? "container.radius" : "box.lengths";
+  if (walled && (scene.protocol == Scene::ProtocolKind::mc || scene.protocol == Scene::ProtocolKind::soft))
+    throw ValidationError(std::string(scene.boundary.container ? "container" : "box.periodic") + ": the " +
+                          std::string(scene_names::name_of(scene.protocol, scene_names::protocols)) +
+                          " protocol runs in periodic boxes only; walls and containers are for the event-driven "
+                          "protocols (ls, nve)");
+  const char* given = given_packing_fraction_key(root);
+  if (packing_fraction_follows_from_box(scene) && given)
+    throw ValidationError(box_key + " and protocol." + given + ": both set the initial packing fraction (" + box_key +
+                          " with the particle count fixes it); give one");
+  const std::vector<double> radii = make_relative_radii(scene);
+  const double largest_radius = *std::ranges::max_element(radii);
+  if (const auto& container = scene.boundary.container; container && !(container->radius > largest_radius))
+    fail("container.radius", "must exceed the largest particle's initial radius, " + format_bound(largest_radius),
+         container->radius);
+  const double phi = box_packing_fraction(scene);
+  const std::string phi_key =
+      packing_fraction_follows_from_box(scene) ? box_key : std::string("protocol.") + (given ? given : "initial_packing_fraction");
+  const double highest = walled ? std::min(max_start_packing_fraction(scene), max_insertion_packing_fraction(scene.dimension))
+                                : max_start_packing_fraction(scene);
+  if (!(phi <= highest))
+    throw ValidationError(phi_key + ": the initial packing fraction would be " + format_bound(phi) + ", above " +
+                          format_bound(highest) +
+                          (walled ? " (with walls the start is random insertion, which saturates near 0.38 in 3D and "
+                                    "0.55 in 2D)"
+                                  : " (the protocol's highest start)"));
+  const std::vector<double> lengths = box_lengths(scene, radii, phi);
+  for (int a = 0; a < scene.dimension; ++a)
+    if (scene.boundary.has_planar_walls(a) && !(lengths[a] > 2 * largest_radius))
+      throw ValidationError((scene.lengths.empty() ? phi_key : "box.lengths") + ": the box between the walls along " +
+                            "xyz"[a] + " would be " + format_bound(lengths[a]) +
+                            ", not wider than the largest particle's initial diameter " + format_bound(2 * largest_radius));
+}
+
 }  // namespace
 
 Scene parse_scene(const json& document) {
   const ObjectReader root(document, "");
-  root.allow_only({"dimension", "particles", "box", "protocol", "seed", "engine", "output"});
+  root.allow_only({"dimension", "particles", "box", "container", "protocol", "seed", "engine", "output"});
   Scene scene;
   const json& dimension = root.required("dimension");
   if (!dimension.is_number() || (dimension != 2 && dimension != 3)) fail("dimension", "must be 2 or 3", dimension);
@@ -277,8 +322,9 @@ Scene parse_scene(const json& document) {
   if (particles.find("distribution"))
     scene.distribution = read_distribution(particles.object("distribution"), scene.count);
 
-  read_box(root.object_or_empty("box"), scene);
+  read_box_and_container(root, scene);
   read_protocol(root.object_or_empty("protocol"), scene);
+  check_initial_packing_fraction(root, scene);
   scene.seed = root.integer("seed", 0).value_or(scene.seed);
   scene.engine = read_engine(root.object_or_empty("engine"));
   scene.output = read_output(root.object_or_empty("output"));

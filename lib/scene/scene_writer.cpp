@@ -1,4 +1,7 @@
 // The scene as run, every field with its default filled in (scene_to_json).
+#include <algorithm>
+
+#include "core/boundary_json.hpp"
 #include "scene/initial_conditions.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_names.hpp"
@@ -35,12 +38,24 @@ json stop_to_json(const StopCriteria& stop) {
   return out;
 }
 
+// box.periodic as true when every axis is periodic (as every scene before walls), else per axis.
+json box_to_json(const Scene& scene) {
+  json periodic = true;
+  if (!std::ranges::all_of(scene.boundary.periodic.begin(), scene.boundary.periodic.begin() + scene.dimension,
+                           [](bool p) { return p; }))
+    periodic = std::vector<bool>(scene.boundary.periodic.begin(), scene.boundary.periodic.begin() + scene.dimension);
+  json out = {{"periodic", periodic}};
+  if (!scene.lengths.empty()) out["lengths"] = scene.lengths;
+  else if (!scene.boundary.container) out["aspect"] = box_aspect(scene);
+  return out;
+}
+
 json protocol_to_json(const Scene& scene) {
   json out = {{"type", name_of(scene.protocol, scene_names::protocols)}};
   switch (scene.protocol) {
     case Scene::ProtocolKind::ls: {
       const LsProtocol& ls = scene.ls;
-      out["initial_packing_fraction"] = ls.initial_packing_fraction;
+      if (!packing_fraction_follows_from_box(scene)) out["initial_packing_fraction"] = ls.initial_packing_fraction;
       out["growth_rate"] = ls.growth_rate;
       out["rescale_period"] = ls.rescale_period;
       out["stop"] = stop_to_json(ls.stop);
@@ -49,7 +64,7 @@ json protocol_to_json(const Scene& scene) {
     }
     case Scene::ProtocolKind::nve: {
       const NveProtocol& nve = scene.nve;
-      out["packing_fraction"] = nve.packing_fraction;
+      if (!packing_fraction_follows_from_box(scene)) out["packing_fraction"] = nve.packing_fraction;
       out["equilibration_time"] = nve.equilibration_time;
       out["time"] = nve.time;
       if (nve.collisions) out["collisions"] = *nve.collisions;
@@ -81,13 +96,15 @@ json protocol_to_json(const Scene& scene) {
 }  // namespace
 
 json scene_to_json(const Scene& scene) {
-  return {{"dimension", scene.dimension},
-          {"particles", {{"count", scene.count}, {"distribution", distribution_to_json(scene.distribution)}}},
-          {"box", {{"periodic", true}, {"aspect", box_aspect(scene)}}},
-          {"protocol", protocol_to_json(scene)},
-          {"seed", scene.seed},
-          {"engine", {{"queue", name_of(scene.engine.queue, scene_names::queues)}, {"shell", scene.engine.shell}}},
-          {"output", {{"length_unit", length_unit_name(scene.output.length_unit)}}}};
+  json out = {{"dimension", scene.dimension},
+              {"particles", {{"count", scene.count}, {"distribution", distribution_to_json(scene.distribution)}}},
+              {"box", box_to_json(scene)},
+              {"protocol", protocol_to_json(scene)},
+              {"seed", scene.seed},
+              {"engine", {{"queue", name_of(scene.engine.queue, scene_names::queues)}, {"shell", scene.engine.shell}}},
+              {"output", {{"length_unit", length_unit_name(scene.output.length_unit)}}}};
+  if (scene.boundary.container) out["container"] = container_to_json(*scene.boundary.container);
+  return out;
 }
 
 std::string jamming_finish_name(JammingFinish finish) { return std::string(name_of(finish, scene_names::finishes)); }

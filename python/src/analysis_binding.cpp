@@ -58,7 +58,7 @@ py::dict contacts_results(const Contacts& self, const PythonPacking& packing) {
                "C_r"_a = s.all_contacts_coordination, "C"_a = s.coordination, "C_star"_a = s.backbone_coordination,
                "rattler_fraction"_a = s.rattler_fraction, "nu"_a = s.packing_fraction,
                "nu_star"_a = s.backbone_packing_fraction, "nu_r"_a = s.rattler_packing_fraction,
-               "isostatic"_a = python_from_json(isostaticity_to_json(r->network, packing.packing.dimension)),
+               "isostatic"_a = python_from_json(isostaticity_to_json(r->network, packing.packing.dimension, !packing.packing.boundary.fully_periodic(packing.packing.dimension))),
                "P_z"_a = r.view(s.contact_distribution), "P_z_backbone"_a = r.view(s.backbone_contact_distribution),
                "class_radius_lower"_a = r.view(s.class_lower), "class_radius_upper"_a = r.view(s.class_upper),
                "class_count"_a = r.view(s.class_count), "class_C"_a = r.view(s.class_coordination),

@@ -21,7 +21,7 @@ SectionReport analyze_contacts(const AnalysisInput& input) {
   for (std::size_t k = 0; k < s.class_count.size(); ++k) class_sum += s.class_count[k] * s.class_coordination[k] / s.particles;
 
   // Isostaticity is a property of the mechanical backbone: always with rattlers removed iteratively.
-  nlohmann::json isostatic = isostaticity_to_json(network, packing.dimension);
+  nlohmann::json isostatic = isostaticity_to_json(network, packing.dimension, !packing.boundary.fully_periodic(packing.dimension));
   isostatic["rattler_rule"] = rattler_rule_name(RattlerRule::iterative);
   SectionReport report;
   report.summary = {

@@ -1,7 +1,7 @@
 // analyze, section "order": bond-orientational order on each neighbour definition (contacts, k
 // nearest neighbours, Voronoi neighbours weighted by facet area, from the shared tessellation). 3D: Steinhardt
 // q_l and normalised w_l, local and global Q6, fcc-like and hcp-like fractions, the half-height of
-// the w6 distribution. 2D: the hexatic psi_6.
+// the w6 distribution. 2D: the hexatic psi_6. With walls, on the inner region (--margin).
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -9,6 +9,7 @@
 #include <string>
 
 #include "analysis/bond_order.hpp"
+#include "analysis/wall_profiles.hpp"
 #include "analysis_report.hpp"
 #include "voronoi/voronoi_neighbours.hpp"
 
@@ -52,9 +53,16 @@ double mean_of_finite(const std::vector<double>& values) {
   return count > 0 ? sum / count : std::nan("");
 }
 
+// A packing with walls is described on its inner region (--margin from every wall); a periodic one whole.
+std::vector<std::uint8_t> described_region(const AnalysisInput& input) {
+  if (input.packing.boundary.fully_periodic(input.packing.dimension)) return {};
+  return inner_region(input.packing, margin_length(input));
+}
+
 nlohmann::json steinhardt(const AnalysisInput& input, const WeightedNeighbourList& list, const std::string& name,
                           Table& table) {
-  const BondOrderOptions options{.degrees = input.options.degrees, .windows = input.options.crystal_windows};
+  const BondOrderOptions options{
+      .degrees = input.options.degrees, .windows = input.options.crystal_windows, .region = described_region(input)};
   const BondOrder order = compute_bond_order(input.packing, list, options);
   nlohmann::json out = {{"degrees", order.degrees}, {"global_q", order.global_q}, {"global_w", order.global_w}};
   std::vector<double> mean_q;
@@ -83,7 +91,7 @@ nlohmann::json steinhardt(const AnalysisInput& input, const WeightedNeighbourLis
 }
 
 nlohmann::json hexatic(const AnalysisInput& input, const WeightedNeighbourList& list, const std::string& name, Table& table) {
-  const HexaticOrder order = compute_hexatic_order(input.packing, list);
+  const HexaticOrder order = compute_hexatic_order(input.packing, list, {.region = described_region(input)});
   table.add(name + "_psi6", order.local);
   return {{"symmetry", 6},
           {"global_psi6", order.global},
@@ -122,6 +130,11 @@ SectionReport analyze_order(const AnalysisInput& input) {
     } catch (const std::invalid_argument& e) {
       report.skipped.push_back(e.what());  // the message names the neighbour definition
     }
+  }
+  if (!packing.boundary.fully_periodic(packing.dimension)) {
+    const std::vector<std::uint8_t> region = described_region(input);
+    report.summary["inner_region"] = {{"margin_mean_diameters", input.options.margin},
+                                      {"particles", std::count(region.begin(), region.end(), 1)}};
   }
   if (!table.columns.empty()) report.tables = {std::move(table)};
   return report;

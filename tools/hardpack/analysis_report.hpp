@@ -51,6 +51,11 @@ struct AnalyzeOptions {
   // Rattlers of the contacts and fabric sections (C, C*, phi_r, nu*, C(r), F): Göncü et al.'s single
   // pass by default. The isostatic count and the other sections use the iterative backbone.
   RattlerRule rattlers = RattlerRule::once;
+  // Packings with walls: the inner region's distance from every wall (order, walls) and the
+  // profiles' bin width (walls), both in mean diameters of the packing.
+  double margin = 4;
+  double profile_bin = 0.1;
+  bool wall_options_given = false;  // --margin or --profile-bin: refused for a periodic packing
 };
 
 // The jamming certificate, computed once for the sections that read it (certify, forces); empty,
@@ -127,6 +132,15 @@ SectionReport analyze_equation_of_state(const AnalysisInput& input);
 SectionReport analyze_certify(const AnalysisInput& input);
 SectionReport analyze_forces(const AnalysisInput& input);
 SectionReport analyze_subsets(const AnalysisInput& input);
+SectionReport analyze_walls(const AnalysisInput& input);
+
+// The sections that assume a periodic box (their normalisations, images or programs): skipped,
+// saying so, for a packing with walls or a container.
+inline constexpr const char* periodic_only_sections[] = {"fabric", "radial", "voronoi", "triclinic",
+                                                         "eos",    "certify", "forces", "subsets"};
+
+// --margin as a length: options.margin mean diameters of the packing.
+double margin_length(const AnalysisInput& input);
 
 // Density histogram of the finite values on [lower, upper] in `bins` bins: {"edges", "density"}.
 nlohmann::json histogram_json(const std::vector<double>& values, double lower, double upper, std::size_t bins);

@@ -42,7 +42,8 @@ constexpr Section sections[] = {{"contacts", analyze_contacts}, {"fabric", analy
                                 {"radial", analyze_radial},     {"order", analyze_order},
                                 {"voronoi", analyze_voronoi},   {"triclinic", analyze_triclinic},
                                 {"eos", analyze_equation_of_state},   {"certify", analyze_certify},
-                                {"forces", analyze_forces},         {"subsets", analyze_subsets}};
+                                {"forces", analyze_forces},         {"subsets", analyze_subsets},
+                                {"walls", analyze_walls}};
 // The sections that read the radical tessellation (computed once for all of them).
 constexpr const char* tessellation_users[] = {"order", "voronoi", "triclinic", "subsets"};
 
@@ -164,6 +165,13 @@ AnalyzeOptions parse(const Arguments& args) {
                .set = store(o.table_path)});
   line.option({.name = "--table-plot", .value = "SUMMARY.png", .help = "the table's scalars against phi (needs python3-matplotlib)",
                .set = store(o.table_plot_path)});
+  line.option({.name = "--margin", .value = "M",
+               .help = "order, walls (packings with walls): the inner region, at least M mean diameters from every wall",
+               .default_shown = shown(o.margin),
+               .set = [&](const std::string& v) { o.margin = number_value(v, {0, unbounded}); }});
+  line.option({.name = "--profile-bin", .value = "W", .help = "walls: bin width of the profiles, in mean diameters",
+               .default_shown = shown(o.profile_bin),
+               .set = [&](const std::string& v) { o.profile_bin = number_value(v, {0, unbounded, true, false}); }});
   line.option({.name = "--quiet", .alias = "-q", .help = "no warnings or summary on stderr", .set = set_to(o.quiet, true)});
   line.parse(args);
   // An option of a section that --only leaves out would be silently ignored.
@@ -172,7 +180,7 @@ AnalyzeOptions parse(const Arguments& args) {
       {"--q6-window", "order"}, {"--q4-window", "order"}, {"--size-classes", "contacts"}, {"--rdf-range", "radial"},
       {"--rdf-bins", "radial"}, {"--zr-fit-range", "radial"}, {"--k-gamma-minimum", "voronoi"}, {"--free-volume-directions", "voronoi"},
       {"--free-volume-seed", "voronoi"}, {"--triclinic-corners", "triclinic"}, {"--triclinic-tolerance", "triclinic"},
-      {"--subsets", "subsets"}};
+      {"--subsets", "subsets"}, {"--profile-bin", "walls"}};
   if (o.input_paths.size() > 1) {
     if (o.table_path.empty()) throw ValidationError("several packings: give --table SUMMARY.csv (the JSON, CSV and plots are per packing)");
     for (const char* option : {"--output", "--csv", "--plots", "--per-particle"})
@@ -186,6 +194,9 @@ AnalyzeOptions parse(const Arguments& args) {
   for (const auto& [option, section] : section_options)
     if (line.given(option) && !selected(o, section))
       throw ValidationError(std::string(option) + ": does not apply: --only leaves out " + section);
+  if (line.given("--margin") && !selected(o, "order") && !selected(o, "walls"))
+    throw ValidationError("--margin: does not apply: --only leaves out order and walls");
+  o.wall_options_given = line.given("--margin") || line.given("--profile-bin");
   return o;
 }
 
@@ -240,6 +251,8 @@ PackingInput read_packing_input(const AnalyzeOptions& options, const std::string
   } catch (const ValidationError& e) {
     throw ValidationError(path + ": not a valid hardpack packing: " + e.what());
   }
+  if (options.wall_options_given && in.packing.boundary.fully_periodic(in.packing.dimension))
+    throw ValidationError(path + ": --margin, --profile-bin: do not apply: the packing has no walls or container");
   in.tolerance = choose_contact_tolerance(
       in.document, options.gap_tolerance > 0 ? std::optional<double>(options.gap_tolerance) : std::nullopt, "--gap-tolerance");
   const double tolerance = in.tolerance.value;
@@ -280,7 +293,10 @@ json analyze_packing(const AnalyzeOptions& options, const std::string& path, std
   RadicalVoronoi tessellator({.tetrahedra = packing.dimension == 3 && selected(options, "triclinic")});
   const VoronoiResult* voronoi = nullptr;
   std::string tessellation_failure;
-  if (tessellation_needed(options)) {
+  const bool walled = !packing.boundary.fully_periodic(packing.dimension);
+  if (walled && tessellation_needed(options)) {
+    tessellation_failure = "the radical tessellation does not yet handle walls or containers";
+  } else if (tessellation_needed(options)) {
     clock = std::chrono::steady_clock::now();
     try {
       voronoi = &tessellator.compute(packing);
@@ -292,7 +308,9 @@ json analyze_packing(const AnalyzeOptions& options, const std::string& path, std
   // One certificate for the sections that read it; "forces" and "subsets" read a file's own
   // contact_forces, or its overlaps, instead.
   SharedCertificate certificate;
-  if (selected(options, "certify") || ((selected(options, "forces") || selected(options, "subsets")) &&
+  if (walled) {
+    certificate.failure = "the jamming certificate does not yet treat walls as constraints";
+  } else if (selected(options, "certify") || ((selected(options, "forces") || selected(options, "subsets")) &&
                                        !document.contains("contact_forces") && overlaps.at("pairs").get<std::size_t>() == 0)) {
     clock = std::chrono::steady_clock::now();
     certificate = shared_certificate(options, packing, network);
@@ -317,6 +335,13 @@ json analyze_packing(const AnalyzeOptions& options, const std::string& path, std
   };
   for (const Section& section : sections) {
     if (!selected(options, section.name)) continue;
+    const std::string name = section.name;
+    // Only a packing with walls has a walls section, unless --only asks for it.
+    if (name == "walls" && !walled && options.only.empty()) continue;
+    if (walled && std::ranges::find(periodic_only_sections, name) != std::end(periodic_only_sections)) {
+      skip(name, "assumes a periodic box; the packing has walls or a container (not yet supported)");
+      continue;
+    }
     clock = std::chrono::steady_clock::now();
     try {
       SectionReport report = section.analyze(input);
