@@ -46,6 +46,15 @@ inline double predict_collision(const Vec<Dim>& dx, const Vec<Dim>& dv, double s
   return c / (std::sqrt(d) - b);
 }
 
+// The first positive root of a t^2 + 2 b t + c = 0 for a point inside (c < 0) when one exists, i.e. a > 0
+// or b > 0: -c / (b + sqrt(D)) for b > 0 (no cancellation; also the smaller root when a < 0, both then
+// positive), (sqrt(D) - b) / a otherwise, D = b^2 - a c clamped at 0 against round-off.
+inline double first_root_from_inside(double a, double b, double c) {
+  const double d = b * b - a * c;
+  const double root_d = std::sqrt(d > 0 ? d : 0.0);
+  return b > 0 ? -c / (b + root_d) : (root_d - b) / a;
+}
+
 // Time until a particle at `offset` from its ball centre, moving at `velocity` with its radius growing
 // at `radius_rate`, first touches the surface of the ball, whose radius exceeds the particle's current
 // radius by `headroom`: |offset + v t| = headroom - radius_rate t, a quadratic with C <= 0 whose
@@ -57,12 +66,23 @@ inline double predict_shell_exit(const Vec<Dim>& offset, const Vec<Dim>& velocit
   const double b = offset.dot(velocity) + headroom * radius_rate;
   const double c = offset.squaredNorm() - headroom * headroom;
   if (c >= 0) return 0.0;
-  if (a > 0) {
-    const double root_d = std::sqrt(b * b - a * c);
-    return b > 0 ? -c / (b + root_d) : (root_d - b) / a;
-  }
+  if (a > 0) return first_root_from_inside(a, b, c);
   const double speed = velocity.norm() + radius_rate;
   return speed > 0 ? (headroom - offset.norm()) / speed : never;
+}
+
+// The same exit under a constant acceleration g (gravity, lib/edmd/motion.hpp), where the exact
+// condition |offset + v t + g t^2/2| = headroom - radius_rate t is a quartic. Any earlier time is a valid
+// exit, and |offset + v t + g t^2 / 2| <= |offset| + |v| t + |g| t^2 / 2 gives one: the root of
+// (|g| / 2) t^2 + (|v| + radius_rate) t - (headroom - |offset|) = 0, in the stable form 2 h / (b + sqrt(b^2 + 2 |g| h)).
+template <int Dim>
+inline double predict_shell_exit_accelerated(const Vec<Dim>& offset, const Vec<Dim>& velocity, double acceleration,
+                                             double headroom, double radius_rate) {
+  const double room = headroom - offset.norm();
+  if (room <= 0) return 0.0;
+  const double b = velocity.norm() + radius_rate;
+  const double d = b * b + 2.0 * acceleration * room;
+  return d > 0 ? 2.0 * room / (b + std::sqrt(d)) : never;
 }
 
 }  // namespace hardpack

@@ -1,7 +1,9 @@
 #pragma once
 // The event-driven MD engine for hard disks and spheres: D dimensions, the size policy and further
-// effects as compile-time policies (effects.hpp), the event queue as a template parameter
-// (calendar_queue.hpp, heap_queue.hpp). docs/engine.md describes the whole.
+// effects as compile-time policies (effects.hpp: particle events, walls, the motion, the collision
+// rule), the event queue as a template parameter (calendar_queue.hpp, heap_queue.hpp). An engine
+// without effects is the periodic elastic engine, its code unchanged by the others' existence.
+// docs/engine.md describes the whole.
 //
 // One pending event per particle (Smallenburg 2022): its earliest predicted collision, its exit from
 // its neighbour-list ball, or an effect's event. A collision whose partner's velocity has changed since
@@ -16,6 +18,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -25,8 +30,11 @@
 #include "edmd/collision_prediction.hpp"
 #include "edmd/collision_rule.hpp"
 #include "edmd/effects.hpp"
+#include "edmd/motion.hpp"
 #include "edmd/neighbour_list.hpp"
 #include "edmd/reduced_pressure.hpp"
+#include "edmd/restitution.hpp"
+#include "edmd/walls.hpp"
 
 namespace hardpack {
 
@@ -49,14 +57,48 @@ struct ProcessedEvent {
   double time = 0;
 };
 
+namespace detail {
+// The position of the one effect of `role` in the pack, or the pack's size if there is none.
+template <EffectRole role, class... Effects>
+consteval std::size_t effect_with_role() {
+  constexpr EffectRole roles[] = {role_of<Effects>()..., role};
+  std::size_t found = sizeof...(Effects);
+  for (std::size_t k = 0; k < sizeof...(Effects); ++k)
+    if (roles[k] == role && found == sizeof...(Effects)) found = k;
+  return found;
+}
+template <EffectRole role, class... Effects>
+consteval std::size_t effects_with_role() {
+  return ((role_of<Effects>() == role ? 1 : 0) + ... + 0);
+}
+template <class E>
+consteval unsigned closed_axes_of() {
+  if constexpr (role_of<E>() == EffectRole::wall) return E::closed_axes;
+  else return 0;
+}
+}  // namespace detail
+
 template <int Dim, class Size, class Queue, class... Effects>
 class EventDrivenMD {
+  static_assert(detail::effects_with_role<EffectRole::motion, Effects...>() <= 1, "at most one motion policy");
+  static_assert(detail::effects_with_role<EffectRole::collision_rule, Effects...>() <= 1, "at most one collision rule");
+  static constexpr std::size_t motion_index = detail::effect_with_role<EffectRole::motion, Effects...>();
+  static constexpr std::size_t rule_index = detail::effect_with_role<EffectRole::collision_rule, Effects...>();
+
  public:
   using Vector = Vec<Dim>;
   static constexpr std::uint32_t no_partner = std::numeric_limits<std::uint32_t>::max();
+  // The axes no wall closes (bit k: axis k).
+  static constexpr unsigned periodic_axes = every_axis(Dim) & ~(0u | ... | detail::closed_axes_of<Effects>());
+  static constexpr bool periodic(int axis) { return (periodic_axes >> axis) & 1u; }
+  using Neighbours = NeighbourList<Dim, periodic_axes>;
+  using Motion = std::tuple_element_t<motion_index, std::tuple<Effects..., FreeFlight<Dim>>>;
+  static constexpr bool accelerated = Motion::accelerated;
+  static constexpr bool elastic = rule_index == sizeof...(Effects);
 
   EventDrivenMD(const Vector& box, std::vector<double> relative_radii, double shell, Effects... effects)
       : box_(box), shell_(shell), effects_(std::move(effects)...) {
+    for_each_wall([&](const auto& wall) { wall.check(box, motion().acceleration()); });
     const std::size_t n = relative_radii.size();
     particles_.resize(n);
     for (std::size_t i = 0; i < n; ++i) particles_[i].r = relative_radii[i];
@@ -78,20 +120,26 @@ class EventDrivenMD {
   // Sets the state at time 0 (positions anywhere: they are wrapped) and predicts every event.
   // Particles are stored in the order of a coarse spatial grid, so that neighbours sit close in memory
   // (large N is otherwise limited by cache misses); every public index is the caller's own.
+  // A particle outside a wall throws std::invalid_argument.
   void restart(const std::vector<Vector>& positions, const std::vector<Vector>& velocities, const Size& size) {
     size_ = size;
     now_ = 0;
+    rebase_effects(never);
     const std::size_t n = particles_.size();
     order_spatially(positions);
     std::vector<Vector> centres(n);
     std::vector<double> radii_now(n);
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t e = external_of_[k];
-      for (int d = 0; d < Dim; ++d) particles_[k].x[d] = wrap_into_box(positions[e][d], box_[d]);
+      for (int d = 0; d < Dim; ++d) particles_[k].x[d] = periodic(d) ? wrap_into_box(positions[e][d], box_[d]) : positions[e][d];
       particles_[k].v = velocities[e];
       particles_[k].t = 0;
       centres[k] = particles_[k].x;
       radii_now[k] = particles_[k].r * size_.scale(0);
+      for_each_wall([&](const auto& wall) {
+        if (!wall.contains(centres[k], radii_now[k]))
+          throw std::invalid_argument("particle " + std::to_string(e) + " lies outside a wall of the container");
+      });
     }
     counters_.assign(n, 0);
     neighbours_.build(centres, radii_now);
@@ -103,6 +151,7 @@ class EventDrivenMD {
   // restart(); the protocol restarts from scratch only at checkpoint windows.
   void continue_with(const std::vector<Vector>& velocities, const Size& size) {
     synchronise_all();
+    rebase_effects(now_);
     for (std::size_t k = 0; k < particles_.size(); ++k) {
       particles_[k].v = velocities[external_of_[k]];
       particles_[k].t = 0;
@@ -132,7 +181,7 @@ class EventDrivenMD {
       exit_ball(i);
       return {EventKind::shell_exit, external_of_[i], external_of_[i], t};
     }
-    const std::uint32_t j = NeighbourList<Dim>::index_of(e.partner);
+    const std::uint32_t j = Neighbours::index_of(e.partner);
     // Everything a collision reads first, requested at once: at N = 1e5 these are misses to memory,
     // and issued together they cost one latency instead of three.
     __builtin_prefetch(&particles_[j]);
@@ -143,7 +192,7 @@ class EventDrivenMD {
       queue_.update(i, predict(i));
       return {EventKind::stale, external_of_[i], external_of_[j], t};
     }
-    collide(i, j, NeighbourList<Dim>::image_of(e.partner));
+    collide(i, j, Neighbours::image_of(e.partner));
     return {EventKind::collision, external_of_[i], external_of_[j], t};
   }
 
@@ -160,21 +209,21 @@ class EventDrivenMD {
     for (std::uint32_t i = 0; i < particles_.size(); ++i) synchronise(i);
   }
 
-  std::vector<Vector> positions() const {  // at the current time, wrapped into the box
+  std::vector<Vector> positions() const {  // at the current time, wrapped into the box along periodic axes
     std::vector<Vector> out(particles_.size());
     for (std::size_t k = 0; k < particles_.size(); ++k) {
       const Vector x = position_now(particles_[k]);
-      for (int d = 0; d < Dim; ++d) out[external_of_[k]][d] = wrap_into_box(x[d], box_[d]);
+      for (int d = 0; d < Dim; ++d) out[external_of_[k]][d] = periodic(d) ? wrap_into_box(x[d], box_[d]) : x[d];
     }
     return out;
   }
-  std::vector<Vector> velocities() const {
+  std::vector<Vector> velocities() const {  // at the current time
     std::vector<Vector> out(particles_.size());
-    for (std::size_t k = 0; k < particles_.size(); ++k) out[external_of_[k]] = particles_[k].v;
+    for (std::size_t k = 0; k < particles_.size(); ++k) out[external_of_[k]] = velocity_now(particles_[k]);
     return out;
   }
   Vector position_at_now(std::uint32_t i) const { return position_now(particles_[internal_of_[i]]); }
-  const Vector& velocity(std::uint32_t i) const { return particles_[internal_of_[i]].v; }
+  Vector velocity(std::uint32_t i) const { return velocity_now(particles_[internal_of_[i]]); }
 
   double now() const { return now_; }
   double scale() const { return size_.scale(now_); }  // the radius scale now
@@ -182,12 +231,27 @@ class EventDrivenMD {
   // Effect k of the pack, e.g. to read its bookkeeping.
   template <std::size_t K>
   const auto& effect() const { return std::get<K>(effects_); }
+  // The potential energy per unit mass in the motion's field, -g . sum x_i (0 without one): along a
+  // periodic axis it jumps by g L at each wrap, so it is meant for g along closed axes.
+  double potential_energy() const {
+    if constexpr (accelerated) {
+      double sum = 0;
+      for (const Vector& x : positions()) sum -= motion().acceleration().dot(x);
+      return sum;
+    } else {
+      return 0.0;
+    }
+  }
+  // Particle-wall contacts (every wall of the pack), beside collisions() (particle pairs).
+  std::uint64_t wall_contacts() const { return wall_contacts_; }
   const Vector& box() const { return box_; }
   std::size_t size() const { return particles_.size(); }
   std::uint64_t collisions() const { return collisions_; }
   std::uint64_t events() const { return events_processed_; }
-  double kinetic_energy() const { return kinetic_energy_; }  // tracked through every collision
-  // Sum over collisions of sigma_ij times the normal impulse per unit mass: the collision virial.
+  double kinetic_energy() const { return kinetic_energy_; }  // tracked through every event (and the flight under g)
+  // Sum over collisions of sigma_ij times the normal impulse per unit mass: the collision virial; with
+  // walls also r_i J over the wall contacts, so that reduced_pressure() is P V / (N kT) exactly
+  // (walls.hpp).
   double virial_sum() const { return virial_sum_; }
   // Integral of the kinetic energy over time since the last reset_measurements().
   double kinetic_energy_integral() const { return kinetic_energy_integral_; }
@@ -270,28 +334,77 @@ class EventDrivenMD {
     for (std::uint32_t i = 0; i < n; ++i) queue_.update(i, times[i]);
     kinetic_energy_ = 0;
     for (const Particle& p : particles_) kinetic_energy_ += 0.5 * p.v.squaredNorm();
+    if constexpr (accelerated) {
+      momentum_ = Vector::Zero();
+      for (const Particle& p : particles_) momentum_ += p.v;
+    }
   }
 
+  // Under an acceleration g the kinetic energy is quadratic in time between events: dKE/dt = g . P,
+  // dP/dt = N g for the total momentum P, so KE and its integral advance exactly.
   void advance_clock(double t) {
-    kinetic_energy_integral_ += kinetic_energy_ * (t - now_);
+    if constexpr (accelerated) {
+      const double dt = t - now_;
+      const Vector& g = motion().acceleration();
+      const double n = static_cast<double>(particles_.size());
+      const double power = g.dot(momentum_), g2 = g.squaredNorm();
+      kinetic_energy_integral_ += dt * (kinetic_energy_ + dt * (0.5 * power + dt * n * g2 / 6.0));
+      kinetic_energy_ += dt * (power + 0.5 * dt * n * g2);
+      momentum_ += (n * dt) * g;
+    } else {
+      kinetic_energy_integral_ += kinetic_energy_ * (t - now_);
+    }
     now_ = t;
     ++events_processed_;
   }
 
-  // Free flight: the position at the current time of a particle whose state refers to time p.t.
-  Vector position_now(const Particle& p) const { return p.x + p.v * (now_ - p.t); }
+  // The motion policy's flight: the state at the current time of a particle whose state refers to p.t.
+  Vector position_now(const Particle& p) const { return motion().position(p.x, p.v, now_ - p.t); }
+  decltype(auto) velocity_now(const Particle& p) const { return motion().velocity(p.v, now_ - p.t); }
 
   void synchronise(std::uint32_t i) {
     Particle& p = particles_[i];
-    p.x = position_now(p);
+    if constexpr (accelerated) {
+      const double dt = now_ - p.t;
+      p.x = motion().position(p.x, p.v, dt);
+      p.v = motion().velocity(p.v, dt);
+    } else {
+      p.x = position_now(p);
+    }
     p.t = now_;
+  }
+
+  const Motion& motion() const {
+    if constexpr (motion_index < sizeof...(Effects)) return std::get<motion_index>(effects_);
+    else return free_flight_;
+  }
+  decltype(auto) rule() {
+    if constexpr (elastic) return (elastic_);
+    else return (std::get<rule_index>(effects_));
+  }
+
+  // visit(effect) for every effect of the pack (in pack order).
+  template <class Visit>
+  void for_each_effect(Visit&& visit) {
+    std::apply([&](auto&... effect) { (visit(effect), ...); }, effects_);
+  }
+  template <class Visit>
+  void for_each_wall(Visit&& visit) {
+    for_each_effect([&]<class E>(E& effect) {
+      if constexpr (role_of<E>() == EffectRole::wall) visit(effect);
+    });
+  }
+  void rebase_effects(double elapsed) {
+    for_each_effect([&](auto& effect) {
+      if constexpr (requires { effect.rebase_time(elapsed); }) effect.rebase_time(elapsed);
+    });
   }
 
   // Every neighbour's cache line requested before the first is used: at N = 1e5 the particles no
   // longer fit in cache, and the misses then overlap (+8 % collisions/s measured; none at 1e3-1e4).
   void prefetch_neighbours(std::uint32_t i) const {
     for (const std::uint32_t entry : neighbours_.neighbours(i))
-      __builtin_prefetch(&particles_[NeighbourList<Dim>::index_of(entry)]);
+      __builtin_prefetch(&particles_[Neighbours::index_of(entry)]);
   }
 
   // Earliest event of particle i (already synchronised to now): stores it and returns its time.
@@ -300,18 +413,24 @@ class EventDrivenMD {
     const double scale = size_.scale(now_);
     const double rate = size_.scale_rate();
     const double ri = pi.r;
-    double best = now_ + predict_shell_exit<Dim>(pi.x - neighbours_.centre(i), pi.v,
-                                                 neighbours_.ball_radius(i) - ri * scale, ri * rate);
+    double best;
+    if constexpr (accelerated)
+      best = now_ + predict_shell_exit_accelerated<Dim>(pi.x - neighbours_.centre(i), pi.v, motion().acceleration().norm(),
+                                                        neighbours_.ball_radius(i) - ri * scale, ri * rate);
+    else
+      best = now_ + predict_shell_exit<Dim>(pi.x - neighbours_.centre(i), pi.v, neighbours_.ball_radius(i) - ri * scale,
+                                            ri * rate);
     std::uint32_t source = 0;  // of the particle's own event: the shell exit, unless an effect's comes first
     if constexpr (sizeof...(Effects) > 0) predict_effect_events(i, ri * scale, ri * rate, best, source);
     std::uint32_t partner = no_partner;
     prefetch_neighbours(i);
     for (const std::uint32_t entry : neighbours_.neighbours(i)) {
-      const std::uint32_t j = NeighbourList<Dim>::index_of(entry);
+      const std::uint32_t j = Neighbours::index_of(entry);
       const Particle& pj = particles_[j];
-      const Vector dx = position_now(pj) + neighbours_.image_shift(NeighbourList<Dim>::image_of(entry)) - pi.x;
+      const Vector dx = position_now(pj) + neighbours_.image_shift(Neighbours::image_of(entry)) - pi.x;
       const double sum = ri + pj.r;
-      const double t = now_ + predict_collision<Dim>(dx, pj.v - pi.v, sum * scale, sum * rate, best - now_);
+      // g cancels in the relative motion: the pair moves as in free flight from now.
+      const double t = now_ + predict_collision<Dim>(dx, velocity_now(pj) - pi.v, sum * scale, sum * rate, best - now_);
       if (t < best) {
         best = t;
         partner = entry;
@@ -319,7 +438,7 @@ class EventDrivenMD {
     }
     Event& e = events_[i];
     e.partner = partner;
-    e.counter_or_source = partner == no_partner ? source : counters_[NeighbourList<Dim>::index_of(partner)];
+    e.counter_or_source = partner == no_partner ? source : counters_[Neighbours::index_of(partner)];
     return best;
   }
 
@@ -333,18 +452,46 @@ class EventDrivenMD {
       }
     };
     [&]<std::size_t... K>(std::index_sequence<K...>) {
-      (consider(std::get<K>(effects_).predict(external_of_[i], p.x, p.v, now_, radius, radius_rate), K + 1), ...);
+      (
+          [&] {
+            const auto& effect = std::get<K>(effects_);
+            constexpr EffectRole role = role_of<std::tuple_element_t<K, std::tuple<Effects...>>>();
+            if constexpr (role == EffectRole::particle_event)
+              consider(effect.predict(external_of_[i], p.x, p.v, now_, radius, radius_rate), K + 1);
+            else if constexpr (role == EffectRole::wall)
+              consider(now_ + effect.contact_time(p.x, p.v, motion().acceleration(), radius, radius_rate), K + 1);
+          }(),
+          ...);
     }(std::index_sequence_for<Effects...>{});
   }
 
+  // Effect `effect`'s event of particle i: its execute(), or for a wall the contact, resolved with the
+  // collision rule (collision_rule.hpp) and recorded by the wall and in the virial.
   void execute_effect_event(std::uint32_t i, std::uint32_t effect) {
     synchronise(i);
     Particle& p = particles_[i];
-    const double twice_kinetic_before = p.v.squaredNorm();
+    const Vector before = p.v;
     [&]<std::size_t... K>(std::index_sequence<K...>) {
-      ((K == effect ? std::get<K>(effects_).execute(external_of_[i], p.x, p.v, now_, p.r * size_.scale(now_)) : void()), ...);
+      (
+          [&] {
+            if (K != effect) return;
+            auto& e = std::get<K>(effects_);
+            constexpr EffectRole role = role_of<std::tuple_element_t<K, std::tuple<Effects...>>>();
+            if constexpr (role == EffectRole::particle_event) {
+              e.execute(external_of_[i], p.x, p.v, now_, p.r * size_.scale(now_));
+            } else if constexpr (role == EffectRole::wall) {
+              const double radius = p.r * size_.scale(now_), rate = p.r * size_.scale_rate();
+              const auto hit = e.contact(p.x, p.v, motion().acceleration(), radius, rate);
+              const double impulse = resolve_wall_contact<Dim>(hit.normal, p.v, rate, rule().wall_coefficient(external_of_[i], now_));
+              e.record(hit.face, impulse);
+              virial_sum_ += radius * impulse;
+              ++wall_contacts_;
+            }
+          }(),
+          ...);
     }(std::index_sequence_for<Effects...>{});
-    kinetic_energy_ += 0.5 * (p.v.squaredNorm() - twice_kinetic_before);
+    kinetic_energy_ += 0.5 * (p.v.squaredNorm() - before.squaredNorm());
+    if constexpr (accelerated) momentum_ += p.v - before;
     ++counters_[i];  // partners' pending collisions with i assumed its former velocity
     queue_.update(i, predict(i));
   }
@@ -357,9 +504,12 @@ class EventDrivenMD {
     const Vector dx = pj.x + neighbours_.image_shift(image) - pi.x;
     const double sum = pi.r + pj.r;
     const double sigma_rate = sum * size_.scale_rate();
-    const double impulse = resolve_collision<Dim>(dx.normalized(), pi.v, pj.v, sigma_rate);
+    const double e = rule().pair_coefficient(external_of_[i], external_of_[j], now_);
+    const double impulse = resolve_collision<Dim>(dx.normalized(), pi.v, pj.v, sigma_rate, e);
     virial_sum_ += sum * size_.scale(now_) * impulse;
-    kinetic_energy_ += impulse * sigma_rate;  // exact energy change J a of the growth rule (0 without growth)
+    // The exact energy change of the rule: J a (0 without growth) when elastic, J a - J^2 (1 - e) / (1 + e).
+    if constexpr (elastic) kinetic_energy_ += impulse * sigma_rate;
+    else kinetic_energy_ += impulse * (sigma_rate - impulse * (1 - e) / (1 + e));
     ++counters_[i];
     ++counters_[j];
     ++collisions_;
@@ -373,7 +523,7 @@ class EventDrivenMD {
     Particle& p = particles_[i];
     bool wrapped = false;
     for (int k = 0; k < Dim; ++k) {
-      if (p.x[k] < 0 || p.x[k] >= box_[k]) {
+      if (periodic(k) && (p.x[k] < 0 || p.x[k] >= box_[k])) {
         p.x[k] = wrap_into_box(p.x[k], box_[k]);
         wrapped = true;
       }
@@ -388,11 +538,13 @@ class EventDrivenMD {
   double shell_;
   Size size_{};
   [[no_unique_address]] std::tuple<Effects...> effects_;
+  static constexpr FreeFlight<Dim> free_flight_{};
+  static constexpr ElasticCollisions elastic_{};
   std::vector<Particle> particles_;
   std::vector<Event> events_;
   std::vector<std::uint32_t> counters_;
   std::vector<std::uint32_t> external_of_, internal_of_;  // storage order <-> the caller's indices
-  NeighbourList<Dim> neighbours_;
+  Neighbours neighbours_;
   Queue queue_;
   double now_ = 0;
   std::uint64_t collisions_ = 0;
@@ -400,6 +552,9 @@ class EventDrivenMD {
   double kinetic_energy_ = 0;
   double virial_sum_ = 0;
   double kinetic_energy_integral_ = 0;
+  std::uint64_t wall_contacts_ = 0;
+  struct NoMomentum {};
+  [[no_unique_address]] std::conditional_t<accelerated, Vector, NoMomentum> momentum_{};  // total, now (under g)
 };
 
 }  // namespace hardpack

@@ -11,6 +11,10 @@
 // Lists have a common capacity, grown when a particle needs more; a cell grid over the ball centres
 // finds new neighbours, with one cell met under several images along an axis too thin for three
 // cells, or a scan over all particles and images when every axis is that thin.
+//
+// PeriodicAxes is the bitmask of the periodic axes (bit k: axis k), all of them by default. Along a
+// non-periodic axis (one closed by walls, lib/edmd/walls.hpp) there are no images: every entry's
+// image along it is 0, the cells there do not wrap, and one or two cells are as good as three.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -19,12 +23,14 @@
 
 #include "core/geometry.hpp"
 #include "core/vector.hpp"
+#include "edmd/effects.hpp"
 
 namespace hardpack {
 
-template <int Dim>
+template <int Dim, unsigned PeriodicAxes = every_axis(Dim)>
 class NeighbourList {
  public:
+  static constexpr bool periodic(int axis) { return (PeriodicAxes >> axis) & 1u; }
   static constexpr int image_range = 2;                      // images -2..2 along each axis
   static constexpr int image_codes = Dim == 2 ? 25 : 125;    // 5^Dim
   static constexpr std::uint32_t index_bits = 24;
@@ -82,8 +88,19 @@ class NeighbourList {
   std::vector<std::uint16_t> counts_;
   // Cell grid over ball centres (intrusive singly linked lists), unused when the box is too small.
   bool use_grid_ = false;
-  // Three cells or more along every axis: each pair is seen through one image only.
-  bool each_pair_listed_once() const { return use_grid_ && cells_per_side_.minCoeff() >= 3; }
+  // Three cells or more along every periodic axis: each pair is seen through one image only.
+  bool each_pair_listed_once() const {
+    if (!use_grid_) return false;
+    for (int k = 0; k < Dim; ++k)
+      if (periodic(k) && cells_per_side_[k] < 3) return false;
+    return true;
+  }
+  // An image code with image 0 along every non-periodic axis.
+  static constexpr bool image_allowed(std::uint32_t code) {
+    for (int k = 0; k < Dim; ++k, code /= 5)
+      if (!periodic(k) && code % 5 != image_range) return false;
+    return true;
+  }
   IntVec<Dim> cells_per_side_ = IntVec<Dim>::Ones();
   Vec<Dim> inverse_cell_size_ = Vec<Dim>::Ones();
   std::vector<std::uint32_t> cell_heads_;

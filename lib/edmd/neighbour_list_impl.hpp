@@ -9,8 +9,8 @@ namespace detail {
 inline constexpr std::uint32_t no_particle = 0xffffffffu;
 }
 
-template <int Dim>
-void NeighbourList<Dim>::initialise(const Vec<Dim>& box, double shell, std::size_t particles) {
+template <int Dim, unsigned PeriodicAxes>
+void NeighbourList<Dim, PeriodicAxes>::initialise(const Vec<Dim>& box, double shell, std::size_t particles) {
   if (particles > max_particles) throw std::invalid_argument("too many particles for the neighbour list (max 2^24 - 1)");
   box_ = box;
   shell_ = shell;
@@ -28,28 +28,30 @@ void NeighbourList<Dim>::initialise(const Vec<Dim>& box, double shell, std::size
   lists_.assign(particles * capacity_, 0);
 }
 
-template <int Dim>
-std::size_t NeighbourList<Dim>::bytes() const {
+template <int Dim, unsigned PeriodicAxes>
+std::size_t NeighbourList<Dim, PeriodicAxes>::bytes() const {
   return lists_.size() * sizeof(std::uint32_t) + counts_.size() * sizeof(std::uint16_t) +
          balls_.size() * sizeof(Ball) +
          (cell_next_.size() + cell_heads_.size()) * sizeof(std::uint32_t);
 }
 
-template <int Dim>
-void NeighbourList<Dim>::setup_grid(double largest_ball_radius) {
+template <int Dim, unsigned PeriodicAxes>
+void NeighbourList<Dim, PeriodicAxes>::setup_grid(double largest_ball_radius) {
   // Cells at least one ball diameter wide (with headroom for growth) so that overlapping balls sit in
   // adjacent cells; at least three cells per side so that every neighbour cell is distinct. A thin
   // axis, narrower than three cells, gets one cell met under the images -2..2 as in the scan, so
   // that one thin axis (a slab, a long tube) does not turn every rebuild into a scan of all N. With
-  // every axis thin (small N) the scan remains.
+  // every axis thin (small N) the scan remains. A non-periodic axis has no images to tell apart, so it
+  // keeps any number of cells from one up.
   largest_ball_radius_ = largest_ball_radius * 1.1;
   const double cell_min = 2.0 * largest_ball_radius_;
   use_grid_ = false;
   std::size_t total = 1;
   for (int k = 0; k < Dim; ++k) {
     const int n = static_cast<int>(std::floor(box_[k] / cell_min));
-    if (n >= 3) use_grid_ = true;
-    cells_per_side_[k] = n < 3 ? 1 : n;
+    const int fewest = periodic(k) ? 3 : 2;
+    if (n >= fewest) use_grid_ = true;
+    cells_per_side_[k] = n < fewest ? 1 : n;
     inverse_cell_size_[k] = cells_per_side_[k] / box_[k];
     total *= static_cast<std::size_t>(cells_per_side_[k]);
   }
@@ -57,7 +59,7 @@ void NeighbourList<Dim>::setup_grid(double largest_ball_radius) {
   while (use_grid_ && total > 2 * balls_.size() + 27) {
     total = 1;
     for (int k = 0; k < Dim; ++k) {
-      if (cells_per_side_[k] > 1) cells_per_side_[k] = std::max(3, cells_per_side_[k] * 4 / 5);
+      if (cells_per_side_[k] > 1) cells_per_side_[k] = std::max(periodic(k) ? 3 : 1, cells_per_side_[k] * 4 / 5);
       inverse_cell_size_[k] = cells_per_side_[k] / box_[k];
       total *= static_cast<std::size_t>(cells_per_side_[k]);
     }
@@ -69,8 +71,8 @@ void NeighbourList<Dim>::setup_grid(double largest_ball_radius) {
   }
 }
 
-template <int Dim>
-std::size_t NeighbourList<Dim>::cell_of(const Vec<Dim>& centre) const {
+template <int Dim, unsigned PeriodicAxes>
+std::size_t NeighbourList<Dim, PeriodicAxes>::cell_of(const Vec<Dim>& centre) const {
   std::size_t index = 0;
   for (int k = Dim - 1; k >= 0; --k) {
     int c = static_cast<int>(centre[k] * inverse_cell_size_[k]);
@@ -80,24 +82,24 @@ std::size_t NeighbourList<Dim>::cell_of(const Vec<Dim>& centre) const {
   return index;
 }
 
-template <int Dim>
-void NeighbourList<Dim>::cell_insert(std::uint32_t i) {
+template <int Dim, unsigned PeriodicAxes>
+void NeighbourList<Dim, PeriodicAxes>::cell_insert(std::uint32_t i) {
   const std::size_t c = cell_of(centre(i));
   cell_next_[i] = cell_heads_[c];
   cell_heads_[c] = i;
 }
 
-template <int Dim>
-void NeighbourList<Dim>::cell_remove(std::uint32_t i) {
+template <int Dim, unsigned PeriodicAxes>
+void NeighbourList<Dim, PeriodicAxes>::cell_remove(std::uint32_t i) {
   // Cells hold a few particles: a singly linked list, searched on removal, saves memory per particle.
   std::uint32_t* link = &cell_heads_[cell_of(centre(i))];
   while (*link != i) link = &cell_next_[*link];
   *link = cell_next_[i];
 }
 
-template <int Dim>
+template <int Dim, unsigned PeriodicAxes>
 template <class Visit>
-void NeighbourList<Dim>::for_each_overlapping_ball(std::uint32_t i, Visit&& visit) const {
+void NeighbourList<Dim, PeriodicAxes>::for_each_overlapping_ball(std::uint32_t i, Visit&& visit) const {
   const Vec<Dim> ci = centre(i);
   const double ri = balls_[i].radius;
   auto consider = [&](std::uint32_t j, std::uint32_t code) {
@@ -129,19 +131,25 @@ void NeighbourList<Dim>::for_each_overlapping_ball(std::uint32_t i, Visit&& visi
       std::array<std::size_t, 2 * image_range + 1> axis_cell;
       std::array<std::uint32_t, 2 * image_range + 1> axis_code;
       int options = 0;
-      if (cells_per_side_[k] == 1) {
+      if (cells_per_side_[k] == 1 && !periodic(k)) {
+        axis_cell[0] = 0;
+        axis_code[0] = static_cast<std::uint32_t>(image_range) * weights[k];
+        options = 1;
+      } else if (cells_per_side_[k] == 1) {
         for (int image = -image_range; image <= image_range; ++image, ++options) {
           axis_cell[options] = 0;
           axis_code[options] = static_cast<std::uint32_t>(image + image_range) * weights[k];
         }
       } else {
         const int home = std::clamp(static_cast<int>(ci[k] * inverse_cell_size_[k]), 0, cells_per_side_[k] - 1);
-        for (int offset = -1; offset <= 1; ++offset, ++options) {
+        for (int offset = -1; offset <= 1; ++offset) {
           int c = home + offset, image = 0;
+          if (!periodic(k) && (c < 0 || c >= cells_per_side_[k])) continue;  // beyond a wall
           if (c < 0) { c += cells_per_side_[k]; image = -1; }
           if (c >= cells_per_side_[k]) { c -= cells_per_side_[k]; image = 1; }
           axis_cell[options] = static_cast<std::size_t>(c) * strides[k];  // same axis order as cell_of
           axis_code[options] = static_cast<std::uint32_t>(image + image_range) * weights[k];
+          ++options;
         }
       }
       for (int s = stencil - 1; s >= 0; --s)
@@ -166,13 +174,14 @@ void NeighbourList<Dim>::for_each_overlapping_ball(std::uint32_t i, Visit&& visi
   } else {
     for (std::uint32_t j = 0; j < balls_.size(); ++j) {
       if (j == i) continue;
-      for (std::uint32_t code = 0; code < image_codes; ++code) consider(j, code);
+      for (std::uint32_t code = 0; code < image_codes; ++code)
+        if (image_allowed(code)) consider(j, code);
     }
   }
 }
 
-template <int Dim>
-void NeighbourList<Dim>::grow_capacity() {
+template <int Dim, unsigned PeriodicAxes>
+void NeighbourList<Dim, PeriodicAxes>::grow_capacity() {
   const std::size_t old_capacity = capacity_;
   capacity_ += std::max<std::size_t>(4, capacity_ / 4);  // modest steps: memory per particle matters
   if (capacity_ > 65535) throw std::runtime_error("neighbour list capacity exceeded: shell too large for the size distribution");
@@ -182,14 +191,14 @@ void NeighbourList<Dim>::grow_capacity() {
   lists_.swap(grown);
 }
 
-template <int Dim>
-void NeighbourList<Dim>::add_entry(std::uint32_t i, std::uint32_t entry) {
+template <int Dim, unsigned PeriodicAxes>
+void NeighbourList<Dim, PeriodicAxes>::add_entry(std::uint32_t i, std::uint32_t entry) {
   if (counts_[i] == capacity_) grow_capacity();
   lists_[std::size_t{i} * capacity_ + counts_[i]++] = entry;
 }
 
-template <int Dim>
-void NeighbourList<Dim>::remove_entry(std::uint32_t i, std::uint32_t j) {
+template <int Dim, unsigned PeriodicAxes>
+void NeighbourList<Dim, PeriodicAxes>::remove_entry(std::uint32_t i, std::uint32_t j) {
   // Removes every entry of j from i's list (in tiny boxes j may appear through several images).
   std::uint32_t* list = lists_.data() + std::size_t{i} * capacity_;
   for (std::uint32_t k = 0; k < counts_[i];) {
@@ -202,8 +211,8 @@ void NeighbourList<Dim>::remove_entry(std::uint32_t i, std::uint32_t j) {
   }
 }
 
-template <int Dim>
-void NeighbourList<Dim>::build(const std::vector<Vec<Dim>>& centres, const std::vector<double>& radii_now) {
+template <int Dim, unsigned PeriodicAxes>
+void NeighbourList<Dim, PeriodicAxes>::build(const std::vector<Vec<Dim>>& centres, const std::vector<double>& radii_now) {
   double largest = 0;
   for (std::size_t i = 0; i < centres.size(); ++i) {
     balls_[i].centre = centres[i].template cast<float>();
@@ -222,8 +231,8 @@ void NeighbourList<Dim>::build(const std::vector<Vec<Dim>>& centres, const std::
   }
 }
 
-template <int Dim>
-void NeighbourList<Dim>::rebuild(std::uint32_t i, const Vec<Dim>& centre, double radius_now) {
+template <int Dim, unsigned PeriodicAxes>
+void NeighbourList<Dim, PeriodicAxes>::rebuild(std::uint32_t i, const Vec<Dim>& centre, double radius_now) {
   const std::uint32_t* list = lists_.data() + std::size_t{i} * capacity_;
   // The old neighbours' lists, requested at once: their misses then overlap (at N >= 3e4 most are).
   for (std::uint32_t k = 0; k < counts_[i]; ++k) {
