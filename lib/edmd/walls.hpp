@@ -8,7 +8,7 @@
 // A wall provides, for a particle at now (x, v, the acceleration g of the motion policy, its radius
 // r and rate a):
 //   double contact_time(x, v, g, r, a) const;     the time from now of its next contact, never if none
-//   WallContact<Dim> contact(x, v, g, r, a) const; at that event: the unit normal towards the wall, the face
+//   WallHit<Dim> contact(x, v, g, r, a) const; at that event: the unit normal towards the wall, the face
 //   void record(int face, double impulse);        the impulse per unit mass the face gave (the engine applies it)
 //   bool contains(x, r) const;   void check(box, g) const;   (throws std::invalid_argument)
 // Bookkeeping per face: contacts and the impulse sum. The pressure on a face over a time T is
@@ -30,7 +30,7 @@
 namespace hardpack {
 
 template <int Dim>
-struct WallContact {
+struct WallHit {
   Vec<Dim> normal;  // unit, from the particle's centre towards the wall
   int face = 0;
 };
@@ -67,8 +67,8 @@ struct PlanarWalls : WallBookkeeping<2 * Dim> {
     return first;
   }
   // The face whose contact comes first now (the one touched; at a corner the one still approached).
-  WallContact<Dim> contact(const Vec<Dim>& x, const Vec<Dim>& v, const Vec<Dim>& g, double r, double a) const {
-    WallContact<Dim> hit{Vec<Dim>::Zero(), -1};
+  WallHit<Dim> contact(const Vec<Dim>& x, const Vec<Dim>& v, const Vec<Dim>& g, double r, double a) const {
+    WallHit<Dim> hit{Vec<Dim>::Zero(), -1};
     double first = never;
     for (int f = 0; f < 2 * Dim; ++f) {
       if (!closes(f / 2)) continue;
@@ -117,7 +117,7 @@ struct CylinderWall : WallBookkeeping<1> {
   double contact_time(const Vec<3>& x, const Vec<3>& v, const Vec<3>& /*g along Axis*/, double r, double a) const {
     return predict_inner_contact<3>(across(x) - centre, across(v), radius - r, a);
   }
-  WallContact<3> contact(const Vec<3>& x, const Vec<3>&, const Vec<3>&, double, double) const {
+  WallHit<3> contact(const Vec<3>& x, const Vec<3>&, const Vec<3>&, double, double) const {
     return {(across(x) - centre).normalized(), 0};
   }
   bool contains(const Vec<3>& x, double r) const { return (across(x) - centre).norm() <= radius - r + 1e-9 * r; }
@@ -144,7 +144,7 @@ struct SphereWall : WallBookkeeping<1> {
   double contact_time(const Vec<Dim>& x, const Vec<Dim>& v, const Vec<Dim>& /*g = 0*/, double r, double a) const {
     return predict_inner_contact<Dim>(x - centre, v, radius - r, a);
   }
-  WallContact<Dim> contact(const Vec<Dim>& x, const Vec<Dim>&, const Vec<Dim>&, double, double) const {
+  WallHit<Dim> contact(const Vec<Dim>& x, const Vec<Dim>&, const Vec<Dim>&, double, double) const {
     return {(x - centre).normalized(), 0};
   }
   bool contains(const Vec<Dim>& x, double r) const { return (x - centre).norm() <= radius - r + 1e-9 * r; }

@@ -1,5 +1,7 @@
 #include "protocols/make_packing.hpp"
 
+#include <cmath>
+
 #include "core/random.hpp"
 #include "core/validation_error.hpp"
 #include "scene/scene_names.hpp"
@@ -69,6 +71,30 @@ PackingRun soft_run(const Scene& scene, const ProtocolHooks& hooks) {
   return run;
 }
 
+PackingRun deposition_run(const Scene& scene, const ProtocolHooks& hooks) {
+  Scene run_scene = scene;
+  if (hooks.trial) run_scene.seed = stream_seed(scene.seed, RandomStream::trial, *hooks.trial);
+  std::function<void(const DepositionProgress&)> progress;
+  if (hooks.progress) progress = [&hooks](const DepositionProgress& p) { hooks.progress(p); };
+  PackingRun run{.result = run_deposition(run_scene, progress)};
+  const DepositionResult& result = std::get<DepositionResult>(run.result);
+  run.jams = false;  // settled under gravity: a mechanically stable deposit, not a jammed packing of a closed box
+  const auto number_or_null = [](double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); };
+  run.metrics = {{"deposition",
+                  {{"settled", result.settled},
+                   {"kinetic_energy_per_particle", result.kinetic_energy_per_particle},
+                   {"potential_energy_per_particle", result.potential_energy_per_particle},
+                   {"time", result.time},
+                   {"collisions", result.collisions},
+                   {"wall_contacts", result.wall_contacts},
+                   {"bulk_margin", deposition_bulk_margin},
+                   {"bulk_particles", result.bulk_particles},
+                   {"bulk_packing_fraction", number_or_null(result.bulk_packing_fraction)}}}};
+  run.timings["deposition_seconds"] = result.seconds;
+  if (result.interrupted) run.interrupted_during = "deposition";
+  return run;
+}
+
 }  // namespace
 
 const Packing& PackingRun::packing() const {
@@ -85,8 +111,9 @@ const LsCheckpoint* PackingRun::checkpoint() const {
 }
 
 PackingRun make_packing(const Scene& scene, const ProtocolHooks& hooks) {
-  // The scene reads walls and containers; no protocol runs them yet. Never run such a scene as periodic.
-  if (!scene.boundary.fully_periodic(scene.dimension))
+  // ls and nve read walls and containers, but their engine does not run them yet: never run such a
+  // scene as periodic.
+  if (scene.protocol != Scene::ProtocolKind::deposition && !scene.boundary.fully_periodic(scene.dimension))
     throw ValidationError(std::string(scene.boundary.container ? "container" : "box.periodic") +
                           ": walls and containers are not yet supported by the " +
                           std::string(scene_names::name_of(scene.protocol, scene_names::protocols)) +
@@ -101,6 +128,9 @@ PackingRun make_packing(const Scene& scene, const ProtocolHooks& hooks) {
     case Scene::ProtocolKind::soft:
       if (hooks.resume) throw std::invalid_argument("make_packing: soft runs have no checkpoints to resume");
       return soft_run(scene, hooks);
+    case Scene::ProtocolKind::deposition:
+      if (hooks.resume) throw std::invalid_argument("make_packing: deposition runs have no checkpoints to resume");
+      return deposition_run(scene, hooks);
   }
   throw std::invalid_argument("make_packing: unknown protocol");
 }

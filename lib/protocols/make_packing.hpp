@@ -14,14 +14,15 @@
 #include "core/packing.hpp"
 #include "ls/ls_protocol.hpp"
 #include "mc/run_mc_growth.hpp"
+#include "protocols/deposition_run.hpp"
 #include "protocols/soft_run.hpp"
 #include "scene/scene.hpp"
 
 namespace hardpack {
 
 // What a running protocol reports: LsProgress for ls and nve, McProgress for mc, each minimisation
-// of the onset for soft.
-using ProtocolProgress = std::variant<LsProgress, McProgress, soft::OnsetStep>;
+// of the onset for soft, DepositionProgress every N collisions of a deposition.
+using ProtocolProgress = std::variant<LsProgress, McProgress, soft::OnsetStep, DepositionProgress>;
 
 struct ProtocolHooks {
   std::function<void(const ProtocolProgress&)> progress;
@@ -34,7 +35,7 @@ struct ProtocolHooks {
 };
 
 // The protocol's own result, with everything it measured.
-using ProtocolResult = std::variant<LsResult, McResult, SoftResult>;
+using ProtocolResult = std::variant<LsResult, McResult, SoftResult, DepositionResult>;
 
 struct PackingRun {
   ProtocolResult result;
@@ -42,12 +43,13 @@ struct PackingRun {
   // collisions, events, simulated_time, stop_reason, jamming_finish (and linear_programming_finish
   // when it ran); nve: the same without a finish, with measured_time and collision_rate_per_particle;
   // mc: iterations, last_relative_growth, acceptance, jamming_finish; soft: the bracket, energy per
-  // particle, pressure in epsilon / <sigma>^d, minimisations, FIRE iterations. Dimensionless, so either
+  // particle, pressure in epsilon / <sigma>^d, minimisations, FIRE iterations; deposition: settled, the
+  // energies per particle in m g <d>, time, collisions, wall contacts and the bulk's packing fraction. Dimensionless, so either
   // output unit gives them bit for bit.
   nlohmann::json metrics = nlohmann::json::object();
   nlohmann::json timings = nlohmann::json::object();  // seconds of the run's phases, for the provenance
   // The phase an interrupt stopped ("start", "compress", "linear_programming", "equilibrate",
-  // "measure", "mc_growth"); empty when the run finished.
+  // "measure", "mc_growth", "deposition"); empty when the run finished.
   std::string interrupted_during;
   // The protocol makes a jammed packing of hard particles (ls, mc), so the jamming certificate applies
   // to it; an nve run's packing is an equilibrium fluid, a soft one overlaps (certify it shrunk to

@@ -103,6 +103,20 @@ struct SoftProtocol {
   std::uint64_t max_iterations = 10000000;  // FIRE iterations per minimisation
 };
 
+// Deposition (protocols/deposition_run.hpp, docs/protocols.md): the particles, inserted at random in
+// the box (insert_at_random), fall from rest under gravity of magnitude g along minus the last axis,
+// which must be walled (its wall at 0 is the floor), with normal restitution e (particle-particle and
+// particle-wall) and the TC model, until the kinetic energy per particle falls below
+// settled_kinetic_energy. Units: lengths in mean diameters <d>, g = 1 sets the time unit sqrt(<d>/g);
+// energies in m g <d>.
+struct DepositionProtocol {
+  double gravity = 1.0;                  // g, > 0
+  double restitution = 0.5;              // e, in (0, 1)
+  double elastic_within = 1e-3;          // TC model: t_c, in sqrt(<d>/g); >= 0
+  double settled_kinetic_energy = 1e-4;  // per particle, in m g <d>; > 0
+  std::uint64_t collisions = 0;          // budget over the run (pairs and walls); 0: 1e5 per particle
+};
+
 enum class QueueKind { calendar, heap };
 
 struct EngineOptions {
@@ -136,12 +150,13 @@ struct Scene {
   // box.lengths in initial mean diameters; empty: the box follows from the protocol's packing
   // fraction (scene/initial_conditions.hpp, box_lengths).
   std::vector<double> lengths;
-  enum class ProtocolKind { ls, mc, nve, soft };
+  enum class ProtocolKind { ls, mc, nve, soft, deposition };
   ProtocolKind protocol = ProtocolKind::ls;
   LsProtocol ls;    // protocol ls
   McProtocol mc;    // protocol mc
   NveProtocol nve;  // protocol nve
   SoftProtocol soft;  // protocol soft
+  DepositionProtocol deposition;  // protocol deposition
   std::uint64_t seed = 1;
   EngineOptions engine;
   OutputOptions output;

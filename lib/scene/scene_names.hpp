@@ -16,7 +16,7 @@ inline constexpr std::pair<std::string_view, SizeDistribution::Kind> distributio
     {"list", SizeDistribution::Kind::list}};
 inline constexpr std::pair<std::string_view, Scene::ProtocolKind> protocols[] = {
     {"ls", Scene::ProtocolKind::ls}, {"mc", Scene::ProtocolKind::mc}, {"nve", Scene::ProtocolKind::nve},
-    {"soft", Scene::ProtocolKind::soft}};
+    {"soft", Scene::ProtocolKind::soft}, {"deposition", Scene::ProtocolKind::deposition}};
 inline constexpr std::pair<std::string_view, JammingFinish> finishes[] = {
     {"linear_programming", JammingFinish::linear_programming},
     {"slow_compression", JammingFinish::slow_compression},

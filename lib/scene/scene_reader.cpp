@@ -204,6 +204,18 @@ SoftProtocol read_soft(const ObjectReader& reader) {
   return soft;
 }
 
+DepositionProtocol read_deposition(const ObjectReader& reader) {
+  reader.allow_only({"type", "gravity", "restitution", "elastic_within", "settled_kinetic_energy", "collisions"});
+  DepositionProtocol deposition;
+  deposition.gravity = reader.number("gravity", above(0)).value_or(deposition.gravity);
+  deposition.restitution = reader.number("restitution", open_interval(0, 1)).value_or(deposition.restitution);
+  deposition.elastic_within = reader.number("elastic_within", at_least(0)).value_or(deposition.elastic_within);
+  deposition.settled_kinetic_energy =
+      reader.number("settled_kinetic_energy", above(0)).value_or(deposition.settled_kinetic_energy);
+  deposition.collisions = reader.integer("collisions", 0).value_or(deposition.collisions);
+  return deposition;
+}
+
 void read_protocol(const ObjectReader& reader, Scene& scene) {
   scene.protocol = reader.name("type", scene_names::protocols).value_or(scene.protocol);
   const json* growth_rate = reader.find("growth_rate");
@@ -221,6 +233,9 @@ void read_protocol(const ObjectReader& reader, Scene& scene) {
       break;
     case Scene::ProtocolKind::soft:
       scene.soft = read_soft(reader);
+      break;
+    case Scene::ProtocolKind::deposition:
+      scene.deposition = read_deposition(reader);
       break;
   }
 }
@@ -258,6 +273,8 @@ double max_start_packing_fraction(const Scene& scene) {
       return max_nve_packing_fraction(scene.dimension);
     case Scene::ProtocolKind::soft:
       return 1;
+    case Scene::ProtocolKind::deposition:
+      return max_insertion_packing_fraction(scene.dimension);
     default:
       return max_initial_packing_fraction(scene.dimension);
   }
@@ -267,14 +284,32 @@ double max_start_packing_fraction(const Scene& scene) {
 // protocol, or by box.lengths or a sphere container), within the protocol's range and, with walls,
 // what random insertion reaches; walls only for the event-driven protocols; a container or a
 // walled axis wider than the largest particle.
+// A deposition falls along minus the last axis onto its floor: that axis walled, the box given by
+// box.lengths, and a container only a cylinder along that axis (a falling periodic column never settles).
+void check_deposition_box(const Scene& scene) {
+  const int down = scene.dimension - 1;
+  const char axis = "xyz"[down];
+  if (scene.boundary.periodic[down])
+    throw ValidationError(std::string("box.periodic: a deposition falls along -") + axis + ", which must be walled " +
+                          "(its wall at 0 is the floor; a periodic column under gravity never settles)");
+  if (scene.lengths.empty())
+    throw ValidationError("box.lengths: a deposition needs the box's lengths (initial mean diameters), e.g. [10, 10, 40] "
+                          "in 3D: the particles are inserted at random in it and fall to its floor");
+  if (const auto& container = scene.boundary.container;
+      container && (container->shape != Container::Shape::cylinder || container->axis != down))
+    throw ValidationError(std::string("container: a deposition's container must be a cylinder along ") + axis +
+                          " (the direction of gravity)");
+}
+
 void check_initial_packing_fraction(const ObjectReader& root, const Scene& scene) {
+  if (scene.protocol == Scene::ProtocolKind::deposition) check_deposition_box(scene);
   const bool walled = !scene.boundary.fully_periodic(scene.dimension);
   const std::string box_key = scene.lengths.empty() ? "container.radius" : "box.lengths";
   if (walled && (scene.protocol == Scene::ProtocolKind::mc || scene.protocol == Scene::ProtocolKind::soft))
     throw ValidationError(std::string(scene.boundary.container ? "container" : "box.periodic") + ": the " +
                           std::string(scene_names::name_of(scene.protocol, scene_names::protocols)) +
                           " protocol runs in periodic boxes only; walls and containers are for the event-driven "
-                          "protocols (ls, nve)");
+                          "protocols (ls, nve, deposition)");
   const char* given = given_packing_fraction_key(root);
   if (packing_fraction_follows_from_box(scene) && given)
     throw ValidationError(box_key + " and protocol." + given + ": both set the initial packing fraction (" + box_key +

@@ -89,6 +89,15 @@ json protocol_to_json(const Scene& scene) {
       out["max_iterations"] = soft.max_iterations;
       break;
     }
+    case Scene::ProtocolKind::deposition: {
+      const DepositionProtocol& deposition = scene.deposition;
+      out["gravity"] = deposition.gravity;
+      out["restitution"] = deposition.restitution;
+      out["elastic_within"] = deposition.elastic_within;
+      out["settled_kinetic_energy"] = deposition.settled_kinetic_energy;
+      out["collisions"] = deposition.collisions;
+      break;
+    }
   }
   return out;
 }

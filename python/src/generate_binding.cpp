@@ -80,6 +80,10 @@ py::dict progress_report(const ProtocolProgress& progress) {
     return py::dict("stage"_a = "soft_onset", "packing_fraction"_a = step->packing_fraction, "jammed"_a = step->jammed,
                     "energy_per_particle"_a = step->minimisation.energy_per_particle,
                     "fire_iterations"_a = step->minimisation.iterations);
+  if (const auto* d = std::get_if<DepositionProgress>(&progress))
+    return py::dict("stage"_a = "deposition", "time"_a = d->time, "collisions"_a = d->collisions,
+                    "wall_contacts"_a = d->wall_contacts, "kinetic_energy_per_particle"_a = d->kinetic_energy_per_particle,
+                    "highest"_a = d->highest);
   const LsProgress& p = std::get<LsProgress>(progress);
   return py::dict("stage"_a = ls_stage_name(p.stage), "packing_fraction"_a = p.packing_fraction, "reduced_pressure"_a = p.reduced_pressure,
                   "collisions"_a = p.collisions, "time"_a = p.time, "finish_programs"_a = p.finish_programs,

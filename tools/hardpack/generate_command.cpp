@@ -85,6 +85,7 @@ class RunProgressLine {
   void operator()(const ProtocolProgress& progress) {
     if (const auto* mc = std::get_if<McProgress>(&progress)) return show(*mc);
     if (const auto* soft = std::get_if<soft::OnsetStep>(&progress)) return show(*soft);
+    if (const auto* deposition = std::get_if<DepositionProgress>(&progress)) return show(*deposition);
     show(std::get<LsProgress>(progress));
   }
   void done() { line_.done(); }
@@ -96,6 +97,15 @@ class RunProgressLine {
     std::snprintf(text, sizeof text, "soft onset phi %.10f  %s  E/N %.3e  %zu FIRE iterations  %.2f s", s.packing_fraction,
                   s.jammed ? "jammed  " : "unjammed", s.minimisation.energy_per_particle, s.minimisation.iterations,
                   s.minimisation.seconds);
+    line_.show(text);
+  }
+
+  void show(const DepositionProgress& p) {
+    if (!line_.due()) return;
+    char text[256];
+    std::snprintf(text, sizeof text, "deposition t %.4g  KE/N %.3e (settled below %.1e)  highest %.3g  collisions %.4g  wall %.4g",
+                  p.time, p.kinetic_energy_per_particle, scene_.deposition.settled_kinetic_energy, p.highest,
+                  static_cast<double>(p.collisions), static_cast<double>(p.wall_contacts));
     line_.show(text);
   }
 
@@ -155,6 +165,13 @@ void print_summary(const Scene& scene, const PackingRun& run, const ContactNetwo
     if (!soft->within_energy_window)
       std::fprintf(stderr, "warning: the bracket closed with E/N %.3e, above twice the threshold: the state unjams "
                            "discontinuously, so this packing is jammed but not at its onset\n", soft->energy_per_particle);
+    return;
+  }
+  if (const auto* deposition = std::get_if<DepositionResult>(&run.result)) {
+    std::fprintf(stderr, "%s at t %.4g  KE/N %.3e  %s  bulk phi %.4f (%zu particles)  %.4g collisions  %.2f s\n",
+                 deposition->settled ? "settled" : "NOT settled (collision budget spent)", deposition->time,
+                 deposition->kinetic_energy_per_particle, backbone.c_str(), deposition->bulk_packing_fraction,
+                 deposition->bulk_particles, static_cast<double>(deposition->collisions + deposition->wall_contacts), wall);
     return;
   }
   const LsResult& ls = std::get<LsResult>(run.result);
@@ -226,6 +243,13 @@ int generate(const Arguments& args) {
                    run.interrupted_during.c_str(), options.output_path.c_str());
     }
     return 130;
+  }
+  if (const auto* deposition = std::get_if<DepositionResult>(&run.result); deposition && !deposition->settled) {
+    if (!options.quiet) print_summary(scene, run, network, clock.wall());
+    std::fprintf(stderr, "hardpack generate: the deposition did not settle within protocol.collisions (%.4g events); "
+                 "%s holds the deposit as it stood\n", static_cast<double>(deposition->collisions + deposition->wall_contacts),
+                 options.output_path.c_str());
+    return 1;
   }
   if (const auto* ls = std::get_if<LsResult>(&run.result); ls && ls->finish_programs > 0 && !ls->finish_converged)
     std::fprintf(stderr, "hardpack generate: the linear-programming finish did not converge in %d programs; contacts "
