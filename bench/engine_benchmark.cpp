@@ -65,10 +65,11 @@ struct Timing {
 };
 
 // NVE at the fluid's packing fraction for collisions_per_particle per particle, at least min_collisions
-// (small systems then run long enough to time).
-template <class Growth, class Queue>
-Timing time_nve(const Fluid& f, double collisions_per_particle, double min_collisions, const Growth& growth, double shell) {
-  EventDrivenMD<3, Growth, Queue> md(f.box, f.radii, shell);
+// (small systems then run long enough to time), with the engine's further effects `effects...`.
+template <class Growth, class Queue, class... Effects>
+Timing time_nve(const Fluid& f, double collisions_per_particle, double min_collisions, const Growth& growth, double shell,
+                Effects... effects) {
+  EventDrivenMD<3, Growth, Queue, Effects...> md(f.box, f.radii, shell, effects...);
   md.restart(f.x, f.v, growth);
   md.run(f.x.size());  // warm-up: one collision per particle
   md.reset_measurements();
@@ -155,13 +156,22 @@ void print_engine_benchmark(bool quick, bool million) {
   const Fluid& small = fluids.front();
   const Fluid& large = fluids.back();
   std::vector<double> small_rates, large_rates, heap_rates, growth_rates, size_ratios, queue_ratios, growth_ratios;
+  std::vector<double> effects_rates, effects_ratios;
   std::vector<double> cache_latencies, memory_latencies;
-  Timing small_timing, large_timing, heap, growth_off;
+  Timing small_timing, large_timing, heap, growth_off, effects_unused;
+  // Walls, gravity and restitution compiled in, none acting: walls on no axis (the box stays periodic),
+  // g = 0, e = 1. The same physics, so the ratio is the effects' cost to a scene that does not use them.
+  using UnusedWalls = PlanarWalls<3, 0u>;
   const std::vector<std::function<void()>> measurements = {
       [&] { small_timing = time_nve<FixedSize, CalendarQueue>(small, per_particle, min_collisions, FixedSize{1.0}, shell); },
       [&] { large_timing = time_nve<FixedSize, CalendarQueue>(large, per_particle, min_collisions, FixedSize{1.0}, shell); },
       [&] { heap = time_nve<FixedSize, HeapQueue>(large, per_particle, min_collisions, FixedSize{1.0}, shell); },
       [&] { growth_off = time_nve<LinearGrowth, CalendarQueue>(large, per_particle, min_collisions, LinearGrowth{1.0, 0.0}, shell); },
+      [&] {
+        effects_unused = time_nve<FixedSize, CalendarQueue>(large, per_particle, min_collisions, FixedSize{1.0}, shell,
+                                                           UnusedWalls(large.box), Gravity<3>{Vector::Zero()},
+                                                           Restitution(1.0, 0.0, large.x.size()));
+      },
       [&] {
         cache_latencies.push_back(random_load_latency_ns(std::size_t{2} << 20));
         memory_latencies.push_back(random_load_latency_ns(std::size_t{32} << 20));
@@ -177,6 +187,8 @@ void print_engine_benchmark(bool quick, bool million) {
     size_ratios.push_back(large_rates.back() / small_rates.back());
     queue_ratios.push_back(large_rates.back() / heap_rates.back());
     growth_ratios.push_back(large_rates.back() / growth_rates.back());
+    effects_rates.push_back(effects_unused.collisions_per_second);
+    effects_ratios.push_back(large_rates.back() / effects_rates.back());
   }
   auto print_rate = [&](std::size_t n, const std::string& queue, const std::vector<double>& rates, double pressure) {
     const Spread s = spread_of(rates);
@@ -199,6 +211,10 @@ void print_engine_benchmark(bool quick, bool million) {
   const Spread growth = spread_of(growth_ratios);
   print_row("  growth compiled out / compiled in at rate 0", format_number("%.3f", growth.median),
             range_note(growth, "%.2f") + "; scenes without growth run the former");
+  print_rate(large.x.size(), "walls, g, e compiled in, unused", effects_rates, effects_unused.reduced_pressure);
+  const Spread effects = spread_of(effects_ratios);
+  print_row("  effects compiled out / compiled in and unused", format_number("%.3f", effects.median),
+            range_note(effects, "%.2f") + "; periodic scenes run the former");
   print_row("  engine memory per particle (bytes)", format_number("%.0f", large_timing.bytes_per_particle), "target <= 200");
   const Spread cache = spread_of(cache_latencies), memory = spread_of(memory_latencies);
   print_row("  random-load latency, 2 MB working set (ns)", format_number("%.0f", cache.median),

@@ -16,6 +16,7 @@
 #include "edmd/calendar_queue.hpp"
 #include "edmd/event_driven_md.hpp"
 #include "edmd/wall_prediction.hpp"
+#include "support/bisection.hpp"
 #include "support/walled_systems.hpp"
 
 using hardpack::CalendarQueue;
@@ -48,12 +49,7 @@ double first_closing_by_bisection(double gap, double rate, double accel) {
     high = 1;
     while (g(high) > 0) high *= 2;
   }
-  long double low = 0;
-  for (int k = 0; k < 200; ++k) {
-    const long double middle = 0.5L * (low + high);
-    (g(middle) > 0 ? low : high) = middle;
-  }
-  return static_cast<double>(high);
+  return static_cast<double>(hardpack::testing::bisect([&](long double t) { return g(t) > 0; }, 0, high));
 }
 
 TEST_CASE("predict_gap_closing: parabolic flight towards a plane") {

@@ -18,6 +18,7 @@
 #include "edmd/calendar_queue.hpp"
 #include "edmd/event_driven_md.hpp"
 #include "edmd/wall_prediction.hpp"
+#include "support/bisection.hpp"
 #include "support/walled_systems.hpp"
 
 using hardpack::CalendarQueue;
@@ -58,12 +59,7 @@ double inner_contact_by_bisection(const Vec3& o, const Vec3& v, double h, double
   if (v.squaredNorm() == 0 && a == 0) return never;
   long double high = a > 0 ? h / static_cast<long double>(a) : 1;
   while (f(high) < 0) high *= 2;
-  long double low = 0;
-  for (int k = 0; k < 200; ++k) {
-    const long double middle = 0.5L * (low + high);
-    (f(middle) < 0 ? low : high) = middle;
-  }
-  return static_cast<double>(high);
+  return static_cast<double>(hardpack::testing::bisect([&](long double t) { return f(t) < 0; }, 0, high));
 }
 
 TEST_CASE("predict_inner_contact: inside a sphere") {

@@ -23,6 +23,7 @@
 #include "edmd/heap_queue.hpp"
 #include "scene/initial_conditions.hpp"
 #include "scene/scene.hpp"
+#include "support/bisection.hpp"
 #include "support/brute_force_overlap.hpp"
 
 using hardpack::CalendarQueue;
@@ -83,12 +84,7 @@ double first_contact_by_bisection(const Vec3& dx, const Vec3& dv, double sigma, 
     high = 1;
     while (gap(high) > 0) high *= 2;
   }
-  long double low = 0;
-  for (int k = 0; k < 200; ++k) {
-    const long double middle = 0.5L * (low + high);
-    (gap(middle) > 0 ? low : high) = middle;
-  }
-  return static_cast<double>(high);
+  return static_cast<double>(hardpack::testing::bisect([&](long double t) { return gap(t) > 0; }, 0, high));
 }
 
 TEST_CASE("predict_collision: pairs with exact collision times") {

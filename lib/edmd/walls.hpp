@@ -68,17 +68,20 @@ struct PlanarWalls : WallBookkeeping<2 * Dim> {
   }
   // The face whose contact comes first now (the one touched; at a corner the one still approached).
   WallContact<Dim> contact(const Vec<Dim>& x, const Vec<Dim>& v, const Vec<Dim>& g, double r, double a) const {
-    WallContact<Dim> hit{Vec<Dim>::Zero(), -1};
-    double first = never;
-    for (int f = 0; f < 2 * Dim; ++f) {
-      if (!closes(f / 2)) continue;
-      const double t = face_time(f, x, v, g, r, a);
-      if (t < first || hit.face < 0) {
-        first = t;
-        hit.face = f;
+    WallContact<Dim> hit{Vec<Dim>::Zero(), 0};
+    if constexpr (Axes != 0) {  // walls on no axis have no contact
+      double first = never;
+      hit.face = -1;
+      for (int f = 0; f < 2 * Dim; ++f) {
+        if (!closes(f / 2)) continue;
+        const double t = face_time(f, x, v, g, r, a);
+        if (t < first || hit.face < 0) {
+          first = t;
+          hit.face = f;
+        }
       }
+      hit.normal[hit.face / 2] = hit.face % 2 == 0 ? -1.0 : 1.0;
     }
-    hit.normal[hit.face / 2] = hit.face % 2 == 0 ? -1.0 : 1.0;
     return hit;
   }
   bool contains(const Vec<Dim>& x, double r) const {
