@@ -2,7 +2,8 @@
 // The soft-sphere pair potential of O'Hern, Silbert, Liu & Nagel (PRE 68, 011306, 2003): for a pair
 // at distance r closer than its contact distance sigma_ij = r_i + r_j (the mean of the diameters),
 // V = (epsilon / alpha) (1 - r / sigma_ij)^alpha, zero beyond. alpha = 2 is harmonic, 5/2 Hertzian.
-// The repulsive force magnitude is -dV/dr = (epsilon / sigma_ij) (1 - r / sigma_ij)^(alpha - 1).
+// The repulsive force magnitude is -dV/dr = (epsilon / sigma_ij) (1 - r / sigma_ij)^(alpha - 1), the
+// radial stiffness d2V/dr2 = (alpha - 1) (epsilon / sigma_ij^2) (1 - r / sigma_ij)^(alpha - 2).
 #include <cmath>
 
 namespace hardpack::soft {
@@ -31,6 +32,11 @@ inline PairInteraction pair_interaction(const SoftPotential& potential, double o
   else
     power_minus_one = std::pow(overlap, potential.alpha - 1);
   return {potential.epsilon / potential.alpha * power_minus_one * overlap, potential.epsilon / sigma * power_minus_one};
+}
+
+// d2V/dr2 of one overlapping pair, from its overlap u in (0, 1].
+inline double pair_radial_stiffness(const SoftPotential& potential, double overlap, double sigma) {
+  return (potential.alpha - 1) * potential.epsilon / (sigma * sigma) * std::pow(overlap, potential.alpha - 2);
 }
 
 }  // namespace hardpack::soft

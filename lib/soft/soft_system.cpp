@@ -97,8 +97,7 @@ double SoftSystem::stiffness_bound(const std::vector<double>& positions) {
   std::vector<double> row(packing_.size(), 0.0);
   const auto add = [&](const ListedPair& pair, const double*, double r) {
     const double overlap = 1 - r / pair.sigma;
-    const double radial = (potential_.alpha - 1) * potential_.epsilon / (pair.sigma * pair.sigma) *
-                          std::pow(overlap, potential_.alpha - 2);
+    const double radial = pair_radial_stiffness(potential_, overlap, pair.sigma);
     const double tangential = r > 0 ? pair_interaction(potential_, overlap, pair.sigma).force / r : 0;
     row[pair.i] += 2 * (radial + tangential);
     row[pair.j] += 2 * (radial + tangential);
@@ -108,6 +107,21 @@ double SoftSystem::stiffness_bound(const std::vector<double>& positions) {
   else
     for_each_overlap<3>(positions, add);
   return row.empty() ? 0 : *std::max_element(row.begin(), row.end());
+}
+
+std::vector<OverlappingPair> SoftSystem::overlapping_pairs(const std::vector<double>& positions) {
+  if (list_is_stale(positions)) build_list(positions);
+  std::vector<OverlappingPair> found;
+  const auto keep = [&](const ListedPair& pair, const double* s, double r) {
+    OverlappingPair overlapping{pair.i, pair.j, pair.sigma, r, {0, 0, 0}};
+    for (int a = 0; a < packing_.dimension; ++a) overlapping.separation[a] = s[a];
+    found.push_back(overlapping);
+  };
+  if (packing_.dimension == 2)
+    for_each_overlap<2>(positions, keep);
+  else
+    for_each_overlap<3>(positions, keep);
+  return found;
 }
 
 SoftEvaluation SoftSystem::evaluate(const std::vector<double>& positions, std::vector<double>& forces) {

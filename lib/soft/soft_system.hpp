@@ -21,6 +21,14 @@ struct SoftEvaluation {
   std::size_t overlapping_pairs = 0;
 };
 
+// A listed pair image closer than its contact distance: s = x_j - x_i + shift, r = |s| < sigma.
+// i == j for a particle overlapping its own image (a box shorter than sigma).
+struct OverlappingPair {
+  std::uint32_t i, j;
+  double sigma, r;
+  double separation[3];  // the first `dimension` entries
+};
+
 class SoftSystem {
  public:
   // The packing's dimension, box and radii; skin > 0 is an absolute length. Throws
@@ -36,6 +44,9 @@ class SoftSystem {
   // over a particle's overlapping pairs of 2 (k_radial + k_tangential), with k_radial = d2V/dr2 =
   // (alpha - 1) (epsilon / sigma^2) u^(alpha - 2) and k_tangential = f / r). Zero without overlaps.
   double stiffness_bound(const std::vector<double>& positions);
+
+  // Every overlapping pair image at positions, in list order.
+  std::vector<OverlappingPair> overlapping_pairs(const std::vector<double>& positions);
 
   // P = virial / (d V_box): the virial pressure of O'Hern et al.
   double pressure(const SoftEvaluation& evaluation) const;
