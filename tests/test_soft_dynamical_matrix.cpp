@@ -13,6 +13,7 @@
 
 #include "soft/compression_series.hpp"
 #include "soft/dynamical_matrix.hpp"
+#include "soft/series_document.hpp"
 #include "soft/soft_system.hpp"
 #include "support/lattices.hpp"
 
@@ -257,6 +258,47 @@ TEST_CASE("jammed just above onset, rattlers removed: d zero modes, d N' - d non
       CHECK(low > 0.05);
       CHECK(low > 2 * deep_low);
     }
+}
+
+TEST_CASE("compression series: spectra at the chosen steps, in the series document") {
+  const SoftPotential harmonic{1.0, 2.0};
+  const JammingOnset onset = find_jamming_onset(random_start(3, 128, 3), harmonic);
+  SeriesSpectra spectra;
+  spectra.steps = {0, 2};
+  const std::vector<double> grid = {1e-4, 1e-3, 1e-2};
+  const std::vector<CompressionStep> series = compress_above_jamming(onset, harmonic, grid, {}, {}, spectra);
+  REQUIRE(series.size() == 3);
+  CHECK_FALSE(series[1].spectrum);
+  for (const std::size_t k : spectra.steps) {
+    REQUIRE(series[k].spectrum);
+    const VibrationalSpectrum& spectrum = *series[k].spectrum;
+    // Above jamming, rattlers removed: the translations only, no floppy or unstable mode.
+    CHECK(spectrum.zero_modes == 3);
+    CHECK(spectrum.negative_modes == 0);
+    CHECK(spectrum.frequencies.size() == 3 * spectrum.particles - 3);
+    // The step's own rattler count: the iterative rule's, as in the series' column.
+    CHECK(static_cast<double>(spectrum.rattlers) == doctest::Approx(series[k].iterative_rattler_fraction * 128).epsilon(1e-12));
+  }
+  // Compression stiffens the softest modes (omega* ~ dphi^(1/2)).
+  CHECK(series[2].spectrum->frequencies.front() > series[0].spectrum->frequencies.front());
+  const nlohmann::json document = series_to_json(series);
+  CHECK_FALSE(document["steps"][1].contains("spectrum"));
+  CHECK(document["steps"][2]["spectrum"]["zero_modes"] == 3);
+  CHECK(document["steps"][2]["spectrum"]["eigenvalues"].size() == series[2].spectrum->eigenvalues.size());
+  CHECK(document["steps"][2]["spectrum"]["density_of_states"]["density"].size() == 40);
+
+  // Refused before the first minimisation: a step beyond the schedule, bad options, too many particles.
+  spectra.steps = {3};
+  CHECK_THROWS_WITH_AS(compress_above_jamming(onset, harmonic, grid, {}, {}, spectra), doctest::Contains("step 3"),
+                       std::invalid_argument);
+  spectra.steps = {0};
+  spectra.options.histogram_bins = 0;
+  CHECK_THROWS_WITH_AS(compress_above_jamming(onset, harmonic, grid, {}, {}, spectra), doctest::Contains("histogram_bins"),
+                       std::invalid_argument);
+  spectra.options = {};
+  const Packing large = testing::random_packing(3, max_dynamical_matrix_particles + 1, 20.0, 0.5, 0.5, 1);
+  CHECK_THROWS_WITH_AS(minimise_along(large, harmonic, {0.7}, std::nan(""), {}, {}, spectra), doctest::Contains("limited to 2000"),
+                       std::invalid_argument);
 }
 
 TEST_CASE("bad input: too many particles refused up front with the memory, bad options named") {

@@ -35,10 +35,12 @@ std::vector<double> linear_schedule(double first, double turn, double last, doub
 std::vector<CompressionStep> minimise_along(const Packing& start, const SoftPotential& potential,
                                             const std::vector<double>& packing_fractions, double reference_phi,
                                             const SoftMinimisationOptions& minimisation,
-                                            const std::function<void(const CompressionStep&)>& on_step) {
+                                            const std::function<void(const CompressionStep&)>& on_step,
+                                            const SeriesSpectra& spectra) {
   if (packing_fractions.empty()) throw std::invalid_argument("soft schedule: no packing fractions");
   for (const double phi : packing_fractions)
     if (!(phi > 0) || !std::isfinite(phi)) throw std::invalid_argument("soft schedule: packing fractions must be > 0");
+  check_series_spectra(spectra, packing_fractions.size(), start);
   Packing packing = start;
   std::vector<CompressionStep> series;
   ContactNetworkOptions overlapping;
@@ -77,6 +79,7 @@ std::vector<CompressionStep> minimise_along(const Packing& start, const SoftPote
     step.g3_nu_coordination = g3 * step.packing_fraction * step.coordination;
     step.iterations = result.iterations;
     step.seconds = result.seconds;
+    if (spectra.computes(series.size())) step.spectrum = compute_vibrational_spectrum(packing, potential, spectra.options);
     series.push_back(step);
     if (on_step) on_step(step);
   }
@@ -93,7 +96,8 @@ std::vector<CompressionStep> minimise_along(const Packing& start, const SoftPote
 std::vector<CompressionStep> compress_above_jamming(const JammingOnset& onset, const SoftPotential& potential,
                                                     const std::vector<double>& excess_packing_fractions,
                                                     const SoftMinimisationOptions& minimisation,
-                                                    const std::function<void(const CompressionStep&)>& on_step) {
+                                                    const std::function<void(const CompressionStep&)>& on_step,
+                                                    const SeriesSpectra& spectra) {
   if (excess_packing_fractions.empty()) throw std::invalid_argument("compression series: no dphi steps");
   for (std::size_t k = 0; k < excess_packing_fractions.size(); ++k)
     if (!(excess_packing_fractions[k] > 0) || (k > 0 && !(excess_packing_fractions[k] > excess_packing_fractions[k - 1])))
@@ -101,7 +105,7 @@ std::vector<CompressionStep> compress_above_jamming(const JammingOnset& onset, c
   const double phi_j = onset.jammed_packing_fraction;
   std::vector<double> schedule;
   for (const double excess : excess_packing_fractions) schedule.push_back(phi_j + excess);
-  return minimise_along(onset.packing, potential, schedule, phi_j, minimisation, on_step);
+  return minimise_along(onset.packing, potential, schedule, phi_j, minimisation, on_step, spectra);
 }
 
 double power_law_exponent(const std::vector<double>& x, const std::vector<double>& y) {

@@ -5,9 +5,11 @@
 // paper's linear nu 0.5 -> 0.9 -> 0.5 with decompression. Pressure: the virial P = sum r_ij f_ij / (d V).
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "core/packing.hpp"
+#include "soft/dynamical_matrix.hpp"
 #include "soft/jamming_onset.hpp"
 
 namespace hardpack::soft {
@@ -31,6 +33,7 @@ struct CompressionStep {
   double bulk_modulus = 0;         // phi dP/dphi by differences with the neighbouring steps (NaN alone)
   std::size_t iterations = 0;
   double seconds = 0;
+  std::optional<VibrationalSpectrum> spectrum;  // at the steps SeriesSpectra lists (dynamical_matrix.hpp)
 };
 
 // n_per_decade + 1 ... values from first to last (> 0), evenly spaced in log10: a dphi grid.
@@ -41,19 +44,22 @@ std::vector<double> logarithmic_grid(double first, double last, int per_decade);
 std::vector<double> linear_schedule(double first, double turn, double last, double step);
 
 // Minimises `start` at each packing fraction in turn (any order, each > 0); dphi is measured from
-// reference_phi (the onset's phi_J, or NaN when there is none). Throws std::invalid_argument for an
-// empty schedule or phi <= 0, std::runtime_error naming phi when a step does not converge; Interrupted.
+// reference_phi (the onset's phi_J, or NaN when there is none); the vibrational spectrum at the steps
+// `spectra` lists. Throws std::invalid_argument for an empty schedule, phi <= 0 or what
+// check_series_spectra refuses, std::runtime_error naming phi when a step does not converge; Interrupted.
 std::vector<CompressionStep> minimise_along(const Packing& start, const SoftPotential& potential,
                                             const std::vector<double>& packing_fractions, double reference_phi,
                                             const SoftMinimisationOptions& minimisation = {},
-                                            const std::function<void(const CompressionStep&)>& on_step = {});
+                                            const std::function<void(const CompressionStep&)>& on_step = {},
+                                            const SeriesSpectra& spectra = {});
 
 // minimise_along from the onset's packing at phi_J + dphi, phi_J its jammed end. Throws
 // std::invalid_argument for a grid that is empty, not positive or not ascending.
 std::vector<CompressionStep> compress_above_jamming(const JammingOnset& onset, const SoftPotential& potential,
                                                     const std::vector<double>& excess_packing_fractions,
                                                     const SoftMinimisationOptions& minimisation = {},
-                                                    const std::function<void(const CompressionStep&)>& on_step = {});
+                                                    const std::function<void(const CompressionStep&)>& on_step = {},
+                                                    const SeriesSpectra& spectra = {});
 
 // Least-squares slope of log y against log x (all values > 0): the exponent of y ~ x^b.
 double power_law_exponent(const std::vector<double>& x, const std::vector<double>& y);

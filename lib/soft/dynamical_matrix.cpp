@@ -70,11 +70,15 @@ Eigen::MatrixXd dynamical_matrix(const Packing& packing, const SoftPotential& po
   return matrix;
 }
 
-VibrationalSpectrum compute_vibrational_spectrum(const Packing& packing, const SoftPotential& potential,
-                                                 const DynamicalMatrixOptions& options) {
+void check_dynamical_matrix_options(const DynamicalMatrixOptions& options) {
   if (!(options.zero_mode_tolerance >= 0) || !(options.zero_mode_tolerance < 1))
     throw std::invalid_argument("vibrational spectrum: zero_mode_tolerance must be in [0, 1)");
   if (options.histogram_bins < 1) throw std::invalid_argument("vibrational spectrum: histogram_bins must be >= 1");
+}
+
+VibrationalSpectrum compute_vibrational_spectrum(const Packing& packing, const SoftPotential& potential,
+                                                 const DynamicalMatrixOptions& options) {
+  check_dynamical_matrix_options(options);
   const double started = thread_cpu_seconds();
   VibrationalSpectrum spectrum;
   spectrum.dimension = packing.dimension;
@@ -118,6 +122,20 @@ VibrationalSpectrum compute_vibrational_spectrum(const Packing& packing, const S
   }
   spectrum.seconds = thread_cpu_seconds() - started;
   return spectrum;
+}
+
+bool SeriesSpectra::computes(std::size_t step) const {
+  return std::find(steps.begin(), steps.end(), step) != steps.end();
+}
+
+void check_series_spectra(const SeriesSpectra& spectra, std::size_t steps, const Packing& packing) {
+  if (spectra.steps.empty()) return;
+  for (const std::size_t step : spectra.steps)
+    if (step >= steps)
+      throw std::invalid_argument("soft schedule: spectrum at step " + std::to_string(step) + ", but the schedule has " +
+                                  std::to_string(steps) + " steps (0-based)");
+  check_dynamical_matrix_options(spectra.options);
+  check_dynamical_matrix_size(packing, "soft schedule");
 }
 
 }  // namespace hardpack::soft

@@ -63,8 +63,23 @@ struct VibrationalSpectrum {
   double seconds = 0;                  // CPU time, matrix and eigenvalues
 };
 
+// Throws std::invalid_argument naming the option that is out of range.
+void check_dynamical_matrix_options(const DynamicalMatrixOptions& options);
+
 // Throws std::invalid_argument for bad options (naming them) and what dynamical_matrix throws.
 VibrationalSpectrum compute_vibrational_spectrum(const Packing& packing, const SoftPotential& potential,
                                                  const DynamicalMatrixOptions& options = {});
+
+// Spectra along a soft schedule (compression_series.hpp): after the minimisation of each listed step
+// (0-based indices into the schedule).
+struct SeriesSpectra {
+  std::vector<std::size_t> steps;
+  DynamicalMatrixOptions options;
+  bool computes(std::size_t step) const;
+};
+
+// Before a schedule of `steps` steps starts: throws std::invalid_argument for a listed step beyond it,
+// bad options, or a packing too large (check_dynamical_matrix_size), so that nothing is minimised in vain.
+void check_series_spectra(const SeriesSpectra& spectra, std::size_t steps, const Packing& packing);
 
 }  // namespace hardpack::soft

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/number_format.hpp"
+#include "soft/dynamical_matrix_document.hpp"
 
 namespace hardpack::soft {
 namespace {
@@ -31,6 +32,7 @@ nlohmann::json series_to_json(const std::vector<CompressionStep>& series) {
     // JSON has no NaN: a value that is not a number (g3_nu_C in 2D, a lone step's modulus) is null.
     for (std::size_t k = 0; k < values.size(); ++k)
       entry[series_columns()[k]] = std::isfinite(values[k]) ? nlohmann::json(values[k]) : nlohmann::json(nullptr);
+    if (step.spectrum) entry["spectrum"] = spectrum_to_json(*step.spectrum);
     steps.push_back(entry);
   }
   return {{"columns", series_columns()},

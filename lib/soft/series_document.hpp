@@ -1,7 +1,8 @@
 #pragma once
 // A soft schedule (compression_series.hpp) as one document: JSON (an object with the columns' names
 // and units and one object per step) and CSV (a header line, then one line per step, the same
-// columns in the same order, 17 significant digits so that every double reads back exactly).
+// columns in the same order, 17 significant digits so that every double reads back exactly). A step
+// with a vibrational spectrum has it in JSON only, as its "spectrum" (dynamical_matrix_document.hpp).
 #include <string>
 #include <vector>
 
