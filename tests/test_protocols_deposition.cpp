@@ -100,7 +100,8 @@ TEST_CASE("a few disks deposited in a walled box rest on something below them, a
       const double distance = std::hypot(y[0] - x[0], y[1] - x[1]);
       supported = y[1] < x[1] && distance / (p.radii[i] + p.radii[j]) - 1 < tolerance;
     }
-    INFO("disk " << i << " at height " << x[1]);
+    INFO("disk " << i << " at height " << x[1] << ", radius " << p.radii[i] << ", floor gap " << x[1] / p.radii[i] - 1
+         << ", tolerance " << tolerance);
     CHECK(supported);
   }
 }

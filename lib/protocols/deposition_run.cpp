@@ -17,7 +17,9 @@
 
 namespace hardpack {
 
-double settled_contact_tolerance(double settled_kinetic_energy) { return 10 * settled_kinetic_energy; }
+double settled_contact_tolerance(const DepositionProtocol& protocol) {
+  return 10 * (protocol.settled_kinetic_energy + protocol.gravity * protocol.elastic_within * protocol.elastic_within / 2);
+}
 
 namespace {
 
@@ -143,7 +145,7 @@ DepositionResult run_deposition(const Scene& scene, const Progress& progress) {
   start.box = box_lengths(scene, start.radii, box_packing_fraction(scene));
   start.positions = insert_at_random(scene, start.radii, start.box);
   DepositionResult result = deposit_in_walls(scene, start, progress);
-  result.contact_tolerance = settled_contact_tolerance(scene.deposition.settled_kinetic_energy);
+  result.contact_tolerance = settled_contact_tolerance(scene.deposition);
   measure_bulk(result);
   result.seconds = thread_cpu_seconds() - started;
   return result;

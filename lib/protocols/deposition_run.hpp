@@ -20,10 +20,11 @@ struct DepositionProgress {
   double highest = 0;                      // largest centre height, in <d>
 };
 
-// A particle that bounces with kinetic energy K rises K / (m g) above its contact, a relative gap of
-// K / (m g <d>) for a pair at distance <d>: ten times the settled threshold takes the contacts of a
-// deposit settled to it (the threshold is a mean, single particles carry several times it).
-double settled_contact_tolerance(double settled_kinetic_energy);
+// A particle bouncing with kinetic energy K rises K / (m g) above its contact, and the TC model
+// keeps resting particles bouncing at speeds up to ~g t_c, rising g t_c^2 / 2: in mean diameters, a
+// relative gap of K / (m g <d>) + g t_c^2 / (2 <d>) for a pair at distance <d>. Ten times that, with
+// K the settled threshold (a mean: single particles carry several times it), takes the contacts.
+double settled_contact_tolerance(const DepositionProtocol& protocol);
 
 struct DepositionResult {
   Packing packing;  // the settled deposit, in initial mean diameters, with the scene's boundary
