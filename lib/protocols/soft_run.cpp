@@ -9,8 +9,7 @@
 
 namespace hardpack {
 
-SoftResult run_soft(const Scene& scene, std::uint64_t trial_index,
-                    const std::function<void(const soft::OnsetStep&)>& on_step) {
+Packing soft_start_packing(const Scene& scene, std::uint64_t trial_index) {
   check_box_holds_growth(scene);
   Packing start;
   start.dimension = scene.dimension;
@@ -20,6 +19,12 @@ SoftResult run_soft(const Scene& scene, std::uint64_t trial_index,
   start.positions.resize(start.radii.size() * scene.dimension);
   for (std::size_t k = 0; k < start.positions.size(); ++k)
     start.positions[k] = boost::random::uniform_real_distribution<double>(0.0, start.box[k % scene.dimension])(random);
+  return start;
+}
+
+SoftResult run_soft(const Scene& scene, std::uint64_t trial_index,
+                    const std::function<void(const soft::OnsetStep&)>& on_step) {
+  const Packing start = soft_start_packing(scene, trial_index);
 
   soft::JammingOnsetOptions options;
   options.energy_threshold = scene.soft.energy_threshold;

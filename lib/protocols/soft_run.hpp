@@ -20,7 +20,11 @@ struct SoftResult {
   double seconds = 0;
 };
 
-// trial_index picks the centres' random stream (RandomStream::positions, the scene's seed).
+// The start: random centres (RandomStream::positions of the scene's seed, trial_index) in the scene's
+// box with its radii, at the box's packing fraction (initial_packing_fraction).
+Packing soft_start_packing(const Scene& scene, std::uint64_t trial_index = 0);
+
+// The onset from soft_start_packing(scene, trial_index).
 // Throws as find_jamming_onset does; Interrupted.
 SoftResult run_soft(const Scene& scene, std::uint64_t trial_index = 0,
                     const std::function<void(const soft::OnsetStep&)>& on_step = {});

@@ -90,6 +90,17 @@ struct McProtocol {
   JammingFinish finish = JammingFinish::none;  // none or linear_programming (after the iterations)
 };
 
+// A soft protocol's optional series after the onset (protocols/soft_series_run.hpp, docs/soft.md): a
+// logarithmic dphi grid above phi_J (from the onset's packing), or the linear schedule nu first -> turn
+// -> last by step (from the onset's random centres), each step minimised from the last.
+struct SoftSeries {
+  enum class Kind { excess_packing_fractions, packing_fractions } kind = Kind::excess_packing_fractions;
+  double first = 1e-6, last = 1e-1;  // dphi grid: first <= last in (0, 1); schedule: nu in (0, 1)
+  std::uint64_t per_decade = 4;      // dphi grid
+  double turn = 0.9, step = 0.01;    // schedule
+  std::vector<std::uint64_t> packings_at;  // step indices (from 0) written as packing files
+};
+
 // Soft spheres (lib/soft, docs/soft.md): random centres at initial_packing_fraction, then the jamming
 // onset by bisection; the packing is the minimised state just above phi_J.
 struct SoftProtocol {
@@ -100,6 +111,7 @@ struct SoftProtocol {
   double initial_step = 1e-3;             // relative packing-fraction step of the bracket search
   double force_tolerance = 1e-14;         // FIRE stop, in epsilon / <sigma>
   std::uint64_t max_iterations = 10000000;  // FIRE iterations per minimisation
+  std::optional<SoftSeries> series;
 };
 
 enum class QueueKind { calendar, heap };

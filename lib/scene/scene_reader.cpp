@@ -203,9 +203,52 @@ McProtocol read_mc(const ObjectReader& reader, int dimension) {
   return mc;
 }
 
+// At most this many steps in a series (each a minimisation; its document holds one row per step).
+constexpr double max_series_steps = 100000;
+
+SoftSeries read_series(const ObjectReader& reader) {
+  reader.allow_only({"dphi", "packing_fractions", "packings_at"});
+  SoftSeries series;
+  const bool grid = reader.find("dphi") != nullptr, schedule = reader.find("packing_fractions") != nullptr;
+  if (grid == schedule)
+    throw ValidationError(reader.path_of("dphi") + ": give exactly one of dphi (a logarithmic grid above the onset) and " +
+                          reader.path_of("packing_fractions") + " (a linear schedule from the random centres)");
+  double steps = 0;
+  if (grid) {
+    const ObjectReader dphi = reader.object("dphi");
+    dphi.allow_only({"first", "last", "per_decade"});
+    series.first = dphi.number("first", open_interval(0, 1)).value_or(series.first);
+    series.last = dphi.number("last", open_interval(0, 1)).value_or(series.last);
+    series.per_decade = dphi.integer("per_decade", 1).value_or(series.per_decade);
+    if (series.last < series.first) fail(dphi.path_of("last"), "must be >= first (" + format_bound(series.first) + ")", series.last);
+    steps = std::log10(series.last / series.first) * static_cast<double>(series.per_decade) + 1;
+  } else {
+    series.kind = SoftSeries::Kind::packing_fractions;
+    const ObjectReader nu = reader.object("packing_fractions");
+    nu.allow_only({"first", "turn", "last", "step"});
+    series.first = nu.number("first", open_interval(0, 1)).value_or(0.5);
+    series.turn = nu.number("turn", open_interval(0, 1)).value_or(series.turn);
+    series.last = nu.number("last", open_interval(0, 1)).value_or(series.first);
+    series.step = nu.number("step", above(0)).value_or(series.step);
+    if (series.turn < series.first) fail(nu.path_of("turn"), "must be >= first (" + format_bound(series.first) + ")", series.turn);
+    if (series.last > series.turn) fail(nu.path_of("last"), "must be <= turn (" + format_bound(series.turn) + ")", series.last);
+    steps = (2 * series.turn - series.first - series.last) / series.step + 1;
+  }
+  if (steps > max_series_steps)
+    throw ValidationError(reader.path_of(grid ? "dphi" : "packing_fractions") + ": " + format_bound(std::ceil(steps)) +
+                          " steps, more than " + format_bound(max_series_steps));
+  if (const json* at = reader.find("packings_at")) {
+    const std::string path = reader.path_of("packings_at");
+    if (!at->is_array()) fail(path, "must be an array of step indices", *at);
+    for (std::size_t i = 0; i < at->size(); ++i)
+      series.packings_at.push_back(read_integer((*at)[i], path + "[" + std::to_string(i) + "]", 0));
+  }
+  return series;
+}
+
 SoftProtocol read_soft(const ObjectReader& reader) {
   reader.allow_only({"type", "initial_packing_fraction", "potential", "energy_threshold", "initial_step",
-                     "force_tolerance", "max_iterations"});
+                     "force_tolerance", "max_iterations", "series"});
   SoftProtocol soft;
   soft.initial_packing_fraction =
       reader.number("initial_packing_fraction", {.low = 0, .high = 1, .high_open = true}).value_or(soft.initial_packing_fraction);
@@ -217,6 +260,7 @@ SoftProtocol read_soft(const ObjectReader& reader) {
   soft.initial_step = reader.number("initial_step", open_interval(0, 1)).value_or(soft.initial_step);
   soft.force_tolerance = reader.number("force_tolerance", above(0)).value_or(soft.force_tolerance);
   soft.max_iterations = reader.integer("max_iterations", 1).value_or(soft.max_iterations);
+  if (reader.find("series")) soft.series = read_series(reader.object("series"));
   return soft;
 }
 

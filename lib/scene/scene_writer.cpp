@@ -72,6 +72,13 @@ json protocol_to_json(const Scene& scene) {
       out["initial_step"] = soft.initial_step;
       out["force_tolerance"] = soft.force_tolerance;
       out["max_iterations"] = soft.max_iterations;
+      if (const auto& series = soft.series) {
+        out["series"] = series->kind == SoftSeries::Kind::excess_packing_fractions
+                            ? json{{"dphi", {{"first", series->first}, {"last", series->last}, {"per_decade", series->per_decade}}}}
+                            : json{{"packing_fractions",
+                                    {{"first", series->first}, {"turn", series->turn}, {"last", series->last}, {"step", series->step}}}};
+        out["series"]["packings_at"] = series->packings_at;
+      }
       break;
     }
   }

@@ -9,6 +9,7 @@
 #include "analysis/coordination_statistics.hpp"
 #include "analysis/fabric.hpp"
 #include "analysis/fabric_size_factor.hpp"
+#include "soft/series_fits.hpp"
 
 namespace hardpack::soft {
 
@@ -35,7 +36,7 @@ std::vector<double> linear_schedule(double first, double turn, double last, doub
 std::vector<CompressionStep> minimise_along(const Packing& start, const SoftPotential& potential,
                                             const std::vector<double>& packing_fractions, double reference_phi,
                                             const SoftMinimisationOptions& minimisation,
-                                            const std::function<void(const CompressionStep&)>& on_step) {
+                                            const std::function<void(const CompressionStep&, const Packing&)>& on_step) {
   if (packing_fractions.empty()) throw std::invalid_argument("soft schedule: no packing fractions");
   for (const double phi : packing_fractions)
     if (!(phi > 0) || !std::isfinite(phi)) throw std::invalid_argument("soft schedule: packing fractions must be > 0");
@@ -78,7 +79,7 @@ std::vector<CompressionStep> minimise_along(const Packing& start, const SoftPote
     step.iterations = result.iterations;
     step.seconds = result.seconds;
     series.push_back(step);
-    if (on_step) on_step(step);
+    if (on_step) on_step(step, packing);
   }
   // phi dP/dphi: central differences inside, one-sided at the ends.
   for (std::size_t k = 0; k < series.size(); ++k) {
@@ -93,7 +94,7 @@ std::vector<CompressionStep> minimise_along(const Packing& start, const SoftPote
 std::vector<CompressionStep> compress_above_jamming(const JammingOnset& onset, const SoftPotential& potential,
                                                     const std::vector<double>& excess_packing_fractions,
                                                     const SoftMinimisationOptions& minimisation,
-                                                    const std::function<void(const CompressionStep&)>& on_step) {
+                                                    const std::function<void(const CompressionStep&, const Packing&)>& on_step) {
   if (excess_packing_fractions.empty()) throw std::invalid_argument("compression series: no dphi steps");
   for (std::size_t k = 0; k < excess_packing_fractions.size(); ++k)
     if (!(excess_packing_fractions[k] > 0) || (k > 0 && !(excess_packing_fractions[k] > excess_packing_fractions[k - 1])))
@@ -105,21 +106,7 @@ std::vector<CompressionStep> compress_above_jamming(const JammingOnset& onset, c
 }
 
 double power_law_exponent(const std::vector<double>& x, const std::vector<double>& y) {
-  if (x.size() != y.size() || x.size() < 2) throw std::invalid_argument("power-law fit: need two or more (x, y) pairs");
-  double mx = 0, my = 0;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    if (!(x[k] > 0) || !(y[k] > 0)) throw std::invalid_argument("power-law fit: values must be > 0");
-    mx += std::log(x[k]);
-    my += std::log(y[k]);
-  }
-  mx /= x.size();
-  my /= y.size();
-  double sxy = 0, sxx = 0;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    sxy += (std::log(x[k]) - mx) * (std::log(y[k]) - my);
-    sxx += (std::log(x[k]) - mx) * (std::log(x[k]) - mx);
-  }
-  return sxy / sxx;
+  return fit_power_law(x, y).exponent.value;
 }
 
 }  // namespace hardpack::soft

@@ -41,21 +41,23 @@ std::vector<double> logarithmic_grid(double first, double last, int per_decade);
 std::vector<double> linear_schedule(double first, double turn, double last, double step);
 
 // Minimises `start` at each packing fraction in turn (any order, each > 0); dphi is measured from
-// reference_phi (the onset's phi_J, or NaN when there is none). Throws std::invalid_argument for an
+// reference_phi (the onset's phi_J, or NaN when there is none); on_step sees each step with its
+// minimised packing. Throws std::invalid_argument for an
 // empty schedule or phi <= 0, std::runtime_error naming phi when a step does not converge; Interrupted.
 std::vector<CompressionStep> minimise_along(const Packing& start, const SoftPotential& potential,
                                             const std::vector<double>& packing_fractions, double reference_phi,
                                             const SoftMinimisationOptions& minimisation = {},
-                                            const std::function<void(const CompressionStep&)>& on_step = {});
+                                            const std::function<void(const CompressionStep&, const Packing&)>& on_step = {});
 
 // minimise_along from the onset's packing at phi_J + dphi, phi_J its jammed end. Throws
 // std::invalid_argument for a grid that is empty, not positive or not ascending.
 std::vector<CompressionStep> compress_above_jamming(const JammingOnset& onset, const SoftPotential& potential,
                                                     const std::vector<double>& excess_packing_fractions,
                                                     const SoftMinimisationOptions& minimisation = {},
-                                                    const std::function<void(const CompressionStep&)>& on_step = {});
+                                                    const std::function<void(const CompressionStep&, const Packing&)>& on_step = {});
 
-// Least-squares slope of log y against log x (all values > 0): the exponent of y ~ x^b.
+// Least-squares slope of log y against log x (all values > 0): the exponent of y ~ x^b (fit_power_law,
+// series_fits.hpp, with its error).
 double power_law_exponent(const std::vector<double>& x, const std::vector<double>& y);
 
 }  // namespace hardpack::soft

@@ -18,7 +18,9 @@
 #include "protocols/make_packing.hpp"
 #include "protocols/packing_document.hpp"
 #include "provenance.hpp"
+#include "protocols/soft_series_run.hpp"
 #include "scene/scene.hpp"
+#include "soft_series_output.hpp"
 
 namespace hardpack::cli {
 
@@ -29,7 +31,7 @@ namespace {
 constexpr double peak_bytes_per_particle = 1200;
 
 struct GenerateOptions {
-  std::string scene_path, output_path, resume_path;
+  std::string scene_path, output_path, resume_path, series_path, plots_path;
   bool quiet = false;
   enum class Certify { by_size, always, never } certify = Certify::by_size;
 };
@@ -47,6 +49,14 @@ GenerateOptions parse(const Arguments& args) {
                .set = store(o.output_path)});
   line.option({.name = "--resume", .value = "CHECKPOINT.json", .help = "continue the interrupted LS run of this checkpoint",
                .set = store(o.resume_path)});
+  line.option({.name = "--series", .value = "SERIES.json",
+               .help = "a soft scene's protocol.series: its document, with SERIES.csv and the packings SERIES.step-K.json "
+                       "beside it (docs/soft.md)",
+               .set = store(o.series_path)});
+  line.option({.name = "--plots", .value = "DIR",
+               .help = "with --series: C_star.png, phi_r.png, pressure.png and trace_F_V.png against nu, with the fits "
+                       "(needs python3-matplotlib)",
+               .set = store(o.plots_path)});
   line.option({.name = "--quiet", .alias = "-q", .help = "no progress line or summary", .set = set_to(o.quiet, true)});
   line.option({.name = "--certify",
                .help = "the jamming certificate with its linear programs at any N (by default: up to N = " +
@@ -57,6 +67,7 @@ GenerateOptions parse(const Arguments& args) {
                .set = set_to(o.certify, Certify::never)});
   line.parse(args);
   if (o.scene_path.empty() && o.resume_path.empty()) throw ValidationError("a SCENE.json (or --resume CHECKPOINT.json) is required");
+  if (!o.plots_path.empty() && o.series_path.empty()) throw ValidationError("--plots: applies to a soft series (--series SERIES.json)");
   return o;
 }
 
@@ -140,6 +151,36 @@ class RunProgressLine {
   std::chrono::steady_clock::time_point last_time_ = std::chrono::steady_clock::now();
 };
 
+// The soft series: its progress line, then its files (soft_series_output.hpp) and a summary line.
+void run_series(const GenerateOptions& options, const Scene& scene, const PackingRun& run) {
+  exit_at_once_on_interrupt("hardpack generate: interrupted during the soft series; " + options.output_path +
+                            " holds the onset, no series written");
+  const RunClock clock;
+  ProgressLine line(options.quiet);
+  const std::size_t count = soft_series_values(*scene.soft.series).size();
+  const SoftSeriesRun series = run_soft_series(scene, std::get<SoftResult>(run.result), 0,
+                                               [&](const soft::CompressionStep& s, std::size_t index) {
+    if (!line.due()) return;
+    char text[256];
+    std::snprintf(text, sizeof text, "soft series step %zu/%zu  phi %.6f  dphi %.3e  p %.3e  C* %.3f  %zu FIRE iterations  %.2f s",
+                  index + 1, count, s.packing_fraction, s.excess_packing_fraction, s.pressure, s.backbone_coordination,
+                  s.iterations, s.seconds);
+    line.show(text);
+  });
+  line.done();
+  write_soft_series(options.series_path, options.plots_path, scene, run, series,
+                    provenance("generate", clock.wall(), cpu_seconds() - clock.cpu_start));
+  defer_interrupts();
+  if (options.quiet) return;
+  std::fprintf(stderr, "series: %zu steps (%zu fitted) in %.2f s; wrote %s", series.steps.size(), series.fits.steps.size(),
+               clock.wall(), options.series_path.c_str());
+  if (const auto& fit = series.fits.isostatic_coordination)
+    std::fprintf(stderr, "; C* = %g + %.3g (nu/%.5f - 1)^%.3g", fit->critical_coordination.value, fit->prefactor.value,
+                 fit->critical_packing_fraction.value, fit->exponent.value);
+  if (const auto& fit = series.fits.pressure) std::fprintf(stderr, "; p ~ dphi^%.3f", fit->exponent.value);
+  std::fputc('\n', stderr);
+}
+
 void print_summary(const Scene& scene, const PackingRun& run, const ContactNetwork& network, double wall) {
   const std::string backbone = backbone_coordination_text(network, "Z_backbone");
   if (const auto* mc = std::get_if<McResult>(&run.result)) {
@@ -182,6 +223,23 @@ int generate(const Arguments& args) {
     scene = load_scene(options.scene_path);
   }
   const std::string& scene_source = options.scene_path.empty() ? options.resume_path : options.scene_path;
+  const bool series = scene.protocol == Scene::ProtocolKind::soft && scene.soft.series;
+  if (!options.series_path.empty() && !series)
+    throw ValidationError("--series: applies to a soft scene with protocol.series; " + scene_source + " has none");
+  if (series && options.series_path.empty())
+    throw ValidationError(scene_source + ": protocol.series needs --series SERIES.json (the series document)");
+  std::optional<OutputClaim> series_claim;
+  if (series) {
+    try {
+      check_soft_series(*scene.soft.series);
+    } catch (const ValidationError& error) {
+      throw ValidationError(scene_source + ": " + error.what());
+    }
+    std::vector<std::string> files = soft_series_files(scene, options.series_path);
+    files.insert(files.begin(), options.series_path);
+    series_claim.emplace(std::vector<std::string>{scene_source, options.output_path}, files,
+                         std::vector<std::string>{options.plots_path});
+  }
   require_memory_for(scene_source + ": particles.count", scene.count, peak_bytes_per_particle);
   if (!options.quiet && scene.protocol == Scene::ProtocolKind::ls)
     std::fprintf(stderr, "growth rate %.3g: about %.2g collisions expected to the stop\n", scene.ls.growth_rate,
@@ -229,6 +287,7 @@ int generate(const Arguments& args) {
                  "are counted at the pressure rule's tolerance %.1e, and the packing is not jammed exactly\n",
                  ls->finish_programs, ls->contact_tolerance);
   if (!options.quiet) print_summary(scene, run, network, clock.wall());
+  if (series) run_series(options, scene, run);
   return 0;
 }
 
