@@ -86,8 +86,10 @@ TEST_CASE("generate --series: 3D N = 256, dphi 1e-5 ... 1e-1, two per decade") {
   const double a = document.at("fits").at("C_star_excess").at("a").at("value").get<double>();
   CHECK(a > 0.3);
   CHECK(a < 0.9);
-  // Eq. 4 cannot be fitted to a grid from 1e-5 at N = 256 (C* stays near 6): the document says why.
-  CHECK(document.at("fits").at("C_star").at("failed").get<std::string>().find("nu_c runs to the smallest") != std::string::npos);
+  // Eq. 4 with C_0 free on the grid: C_0 = 6 (isostatic at the onset) within 0.1, nu_c = phi_J within 1e-4.
+  const json& eq4 = document.at("fits").at("C_star");
+  CHECK(std::abs(eq4.at("C_0").at("value").get<double>() - 6) < 0.1);
+  CHECK(std::abs(eq4.at("nu_c").at("value").get<double>() - phi_j) < 1e-4);
 
   // The packings at steps 0 and 8: their packing fraction is the step's phi.
   REQUIRE(document.at("packings").size() == 2);

@@ -88,8 +88,8 @@ TEST_CASE("with noise the standard errors cover the truth") {
   for (int k = 0; k <= 12; ++k) x.push_back(1e-6 * std::pow(10.0, k / 2.0));
   for (int trial = 0; trial < trials; ++trial) {
     std::vector<double> c, r, y;
-    // Noise within the paper's Fig. 7(d) (C* within 1 %: 0.02 is 0.2-0.3 %; at 0.05 nu_c can run to the
-    // first point) and phi_r within 0.005 of Eq. 3.
+    // Noise within the paper's Fig. 7(d) (C* within 1 %: 0.02 is 0.2-0.3 %; at 0.05 nu_c passes the
+    // first point in 1 draw of 6, where the errors are no longer Gaussian) and phi_r within 0.005.
     for (const double v : nu) c.push_back(eq4(v) + 0.02 * gauss(engine)), r.push_back(eq3(v) + 0.005 * gauss(engine));
     for (const double v : x) y.push_back(2.5 * std::pow(v, 1.5) * std::exp(0.1 * gauss(engine)));
     const CoordinationFit free = fit_coordination(nu, c, 0.64);

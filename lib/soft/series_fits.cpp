@@ -181,20 +181,24 @@ CoordinationFit fit_coordination(const std::vector<double>& nu, const std::vecto
     start << c1, 0.5, nu_c, (sy - c1 * sx) / n;
   }
   const double c0 = fixed ? *fixed_critical_coordination : 0;
+  // C_0 at and below nu_c: a step that jams just below the fitted nu_c (C* ~ 2d there) counts at C_0.
   const Model model = [fixed, c0](double v, const VectorXd& p, VectorXd& gradient) {
-    const double t = v / p[2] - 1, s = std::pow(t, p[1]);
+    const double t = v / p[2] - 1;
+    if (t <= 0) {
+      gradient[0] = gradient[1] = gradient[2] = 0;
+      if (!fixed) gradient[3] = 1;
+      return fixed ? c0 : p[3];
+    }
+    const double s = std::pow(t, p[1]);
     gradient[0] = s;
     gradient[1] = p[0] * s * std::log(t);
     gradient[2] = -p[0] * p[1] * s / t * v / (p[2] * p[2]);
     if (!fixed) gradient[3] = 1;
     return (fixed ? c0 : p[3]) + p[0] * s;
   };
-  const auto feasible = [smallest](const VectorXd& p) { return p[1] > 0 && p[2] > 0 && p[2] < smallest; };
+  const double largest = *std::max_element(nu.begin(), nu.end());
+  const auto feasible = [largest](const VectorXd& p) { return p[1] > 0 && p[2] > 0 && p[2] < largest; };
   const LeastSquares fit = levenberg_marquardt(model, nu, corrected_coordination, start, feasible);
-  // A minimum on the bound nu_c = min nu is approached ever more slowly (steps past it are refused).
-  if (smallest - fit.parameters[2] <= (fit.converged ? 1e-9 : 1e-4) * smallest)
-    throw std::runtime_error("Eq. 4 (C*) fit: nu_c runs to the smallest fitted nu " + std::to_string(smallest) +
-                             " (the data near it do not rise as Eq. 4 does)");
   if (!fit.converged) throw std::runtime_error("Eq. 4 (C*) fit: " + not_converged);
   CoordinationFit result;
   result.critical_coordination = fixed ? FittedValue{c0, 0} : fitted(fit, 3);
@@ -236,9 +240,15 @@ SeriesFits fit_series(const std::vector<CompressionStep>& series, const std::vec
   attempt([&] { return fit_coordination(nu, corrected, nu_c_guess); }, fits.coordination, fits.coordination_failure);
   attempt([&] { return fit_coordination(nu, corrected, nu_c_guess, 2.0 * dimension); }, fits.isostatic_coordination,
           fits.isostatic_coordination_failure);
-  if (fits.isostatic_coordination)
-    attempt([&] { return fit_rattler_fraction(nu, rattlers, fits.isostatic_coordination->critical_packing_fraction.value); },
-            fits.rattler_fraction, fits.rattler_fraction_failure);
+  if (fits.isostatic_coordination) {
+    // Eq. 3 holds from nu_c on.
+    const double nu_c = fits.isostatic_coordination->critical_packing_fraction.value;
+    std::vector<double> above, above_rattlers;
+    for (std::size_t k = 0; k < nu.size(); ++k)
+      if (nu[k] >= nu_c) above.push_back(nu[k]), above_rattlers.push_back(rattlers[k]);
+    attempt([&] { return fit_rattler_fraction(above, above_rattlers, nu_c); }, fits.rattler_fraction,
+            fits.rattler_fraction_failure);
+  }
   else
     fits.rattler_fraction_failure = "needs nu_c from the C_0 = 2d fit of Eq. 4, which failed";
   attempt([&] { return fit_power_law(excess, pressure); }, fits.pressure, fits.pressure_failure);

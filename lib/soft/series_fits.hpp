@@ -2,7 +2,8 @@
 // Fits of a soft schedule (compression_series.hpp) to the laws of Göncü, Durán & Luding (2010) and
 // O'Hern et al. (2003), by least squares with standard errors:
 //   Eq. 3  phi_r(nu) = phi_c exp[-phi_nu (nu / nu_c - 1)], nu_c given (the paper: "by other means");
-//   Eq. 4  C*(nu) = C_0 + C_1 (nu / nu_c - 1)^alpha, nu_c free (below every fitted nu), C_0 free or fixed;
+//   Eq. 4  C*(nu) = C_0 + C_1 (nu / nu_c - 1)^alpha above nu_c, C_0 at and below it; nu_c free (below
+//          the largest fitted nu), C_0 free or fixed;
 //   p = A dphi^b, a straight line in log p against log dphi.
 // Nonlinear fits: Levenberg–Marquardt on the residuals y - f(x), analytic derivatives, from the starts
 // named below; converged when an accepted step changes no parameter by more than 1e-10 of itself or
@@ -60,16 +61,17 @@ RattlerFractionFit fit_rattler_fraction(const std::vector<double>& nu, const std
                                         double critical_packing_fraction);
 
 // Eq. 4: start at nu_c = nu_c_guess (moved to just below the smallest nu if not below it), alpha 1/2,
-// and C_0, C_1 by linear least squares there; nu_c stays below the smallest nu and alpha > 0. With
-// fixed_critical_coordination, C_0 is that value. Needs more points than free parameters; throws
-// std::invalid_argument otherwise, std::runtime_error if the iteration does not converge or nu_c runs
-// to the smallest nu (data without the onset's steep rise: 40 points of the paper's interval with
-// noise 0.05 do so in 1 draw of 100; a dphi grid from 1e-5 at N = 256, where C* stays near 2d).
+// and C_0, C_1 by linear least squares there; nu_c stays below the largest nu and alpha > 0. Points at
+// or below nu_c count at C_0: a series whose first steps sit at the onset (C* within a few contacts
+// of 2d, on either side) puts nu_c among them, where a model without that floor could only run nu_c
+// onto the first point. With fixed_critical_coordination, C_0 is that value. Needs more points than
+// free parameters; throws std::invalid_argument otherwise, std::runtime_error if the iteration does
+// not converge.
 CoordinationFit fit_coordination(const std::vector<double>& nu, const std::vector<double>& corrected_coordination,
                                  double nu_c_guess, std::optional<double> fixed_critical_coordination = std::nullopt);
 
 // The fits of a series over the chosen steps (indices into it): Eq. 4 to C* with C_0 free and with
-// C_0 = 2d, Eq. 3 to phi_r at the nu_c of the C_0 = 2d fit, p against dphi over the chosen steps
+// C_0 = 2d, Eq. 3 to phi_r at the nu_c of the C_0 = 2d fit (the steps from it on), p against dphi over the chosen steps
 // with dphi > 0 and p > 0, and C* - 2d against dphi (O'Hern et al.'s form, nu_c = phi_J) over those
 // with dphi > 0 and C* > 2d. A fit that cannot be made holds its reason instead.
 struct SeriesFits {
