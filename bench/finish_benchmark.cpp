@@ -1,7 +1,8 @@
 // The finish benchmark (hardpack bench finish): per size, the CPU time of the LS compression to the
 // default stop pressure, of the linear-programming finish from that packing (what generate runs after
-// the compression), and of the jamming certificate of the result, all in one run. A benchmark, not a
-// test: the verdict and the contact count are printed beside the times.
+// the compression), and of the jamming certificate of the result, all in one run, with the finish's
+// simplex iterations and CPU time inside CLP (first program, later ones). A benchmark, not a test: the
+// verdict and the contact count are printed beside the times.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -47,6 +48,8 @@ void print_finish_row(std::size_t count) {
 
   print_row({std::to_string(count), format_number("%.2f", compression), format_number("%.2f", finish),
              format_number("%.2f", finish / compression), std::to_string(jammed.programs) + (jammed.converged ? "" : " (not converged)"),
+             std::to_string(jammed.first_program_iterations) + ", " + format_number("%.2f", jammed.first_program_solver_seconds),
+             std::to_string(jammed.warm_iterations) + ", " + format_number("%.2f", jammed.warm_solver_seconds),
              std::to_string(certificate.network.backbone_contacts) + " / " + std::to_string(certificate.network.isostatic_contacts),
              certificate.verdict_text, format_number("%.2f", certify),
              format_number("%.2f", compression + finish + certify)});
@@ -62,6 +65,7 @@ void print_finish_benchmark(bool quick, bool large) {
               "average %.2f %.2f %.2f\n\n",
               HARDPACK_VERSION, build_git_revision(), quick ? " --quick" : "", large ? " --large" : "", load[0], load[1], load[2]);
   print_header({"N", "compression CPU s", "finish CPU s", "finish / compression", "programs",
+                "first program: simplex iterations, CPU s", "later programs: simplex iterations, CPU s",
                 "backbone contacts / isostatic", "verdict", "certificate CPU s", "total CPU s"});
   std::vector<std::size_t> counts = quick ? std::vector<std::size_t>{250, 500} : std::vector<std::size_t>{1000, 2000};
   if (large) counts.push_back(10000);

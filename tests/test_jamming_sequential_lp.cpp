@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "certify/jamming_certificate.hpp"
+#include "core/cpu_time.hpp"
 #include "core/geometry.hpp"
 #include "core/random.hpp"
 #include "jamming/sequential_lp_jamming.hpp"
@@ -81,7 +82,14 @@ TEST_CASE("LS packings at p = 1e4 (3D N = 200, 2D bidisperse N = 200) jam exactl
     if (dimension == 2)
       scene["particles"]["distribution"] = {{"type", "bidisperse"}, {"ratio", 1.4}, {"fraction_small", 0.5}};
     const LsResult start = run_event_driven(parse_scene(scene));
+    const double cpu_start = thread_cpu_seconds();
     const SequentialLpJamming jammed = jam_by_sequential_lp(start.packing);
+    const double cpu = thread_cpu_seconds() - cpu_start;
+    // The solver's share is part of the call's CPU time, and a start short of jamming makes the first
+    // program pivot.
+    CHECK(jammed.first_program_iterations > 0);
+    CHECK(jammed.warm_iterations >= 0);
+    CHECK(jammed.first_program_solver_seconds + jammed.warm_solver_seconds <= cpu);
     const double phi_start = start.packing.packing_fraction(), phi = jammed.packing.packing_fraction();
     // p = d phi_J / (phi_J - phi): the start's own estimate of where it jams.
     const double phi_free_volume = phi_start * start.reduced_pressure / (start.reduced_pressure - dimension);

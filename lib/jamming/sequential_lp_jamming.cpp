@@ -13,6 +13,7 @@
 #include "analysis/pair_search.hpp"
 #include "certify/backbone_pairs.hpp"
 #include "certify/sparse_lp.hpp"
+#include "core/cpu_time.hpp"
 #include "core/interrupt.hpp"
 
 namespace hardpack {
@@ -27,6 +28,8 @@ struct Step {
   double largest_fraction = 0;       // max |dx_i,a| / D
   std::size_t pairs = 0;
   double radius_factor = 1;          // 1 + eps, lowered to the closest constrained pair after the move
+  long iterations = 0;               // of the simplex
+  double solver_seconds = 0;         // CPU seconds of the simplex
 };
 
 // The optimal basis of the previous program, to start the next one from: the programs of successive
@@ -81,6 +84,7 @@ std::optional<Step> solve_step(const Packing& packing, double bound, Basis& basi
   model->setOptimizationDirection(-1);  // maximise e
   const auto keys = pair_keys(pairs);
   const int columns = static_cast<int>(lp.objective.size());
+  const double solve_start = thread_cpu_seconds();
   if (!basis.columns.empty()) {
     for (int c = 0; c < columns; ++c) model->setColumnStatus(c, basis.columns[c]);
     for (std::size_t k = 0; k < keys.size(); ++k) {
@@ -102,6 +106,7 @@ std::optional<Step> solve_step(const Packing& packing, double bound, Basis& basi
                                                    : ClpSimplex::basic);
     model->primal();
   }
+  const double solver_seconds = thread_cpu_seconds() - solve_start;
   if (interrupt_requested()) return std::nullopt;
   basis.columns.resize(columns);
   for (int c = 0; c < columns; ++c) basis.columns[c] = model->getColumnStatus(c);
@@ -112,6 +117,8 @@ std::optional<Step> solve_step(const Packing& packing, double bound, Basis& basi
 
   Step step;
   step.pairs = pairs.size();
+  step.iterations = model->numberIterations();
+  step.solver_seconds = solver_seconds;
   step.growth = std::max(0.0, y[growth_column]) * bound / mean_diameter;
   step.displacement.resize(n * static_cast<std::size_t>(d));
   for (std::size_t c = 0; c < step.displacement.size(); ++c) {
@@ -166,6 +173,13 @@ SequentialLpJamming jam_by_sequential_lp(const Packing& start, const SequentialL
     }
     const Step& step = *solved;
     ++result.programs;
+    if (result.programs == 1) {
+      result.first_program_iterations = step.iterations;
+      result.first_program_solver_seconds = step.solver_seconds;
+    } else {
+      result.warm_iterations += step.iterations;
+      result.warm_solver_seconds += step.solver_seconds;
+    }
     result.last_growth = step.growth;
     result.last_step = bound;
     result.last_pairs = step.pairs;

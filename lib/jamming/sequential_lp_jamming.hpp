@@ -52,6 +52,13 @@ struct SequentialLpJamming {
   // packing is that of the last completed step (overlap-free like every step).
   bool interrupted = false;
   double seconds = 0;                // wall time
+  // Where the time goes (CPU seconds of this thread, inside CLP's simplex; the rest is the pair search
+  // and the program's assembly): the first program, solved from the touching pairs, and every later
+  // one, warm started from the previous optimal basis.
+  long first_program_iterations = 0;
+  double first_program_solver_seconds = 0;
+  long warm_iterations = 0;          // over programs 2, 3, ...
+  double warm_solver_seconds = 0;
 };
 
 // Throws std::invalid_argument for a packing the pair search rejects (see analysis/pair_search.hpp)
