@@ -98,11 +98,18 @@ ForceBalance compute_force_balance(const Packing& packing, const std::vector<std
   // The residuals from the forces themselves, not from the program's slacks, so that they hold
   // whatever CLP's tolerances let through. A candidate that is non-negative and balances to the
   // solver's tolerance is an optimum of the program (residual zero): the program is not needed.
+  // Non-negative to the solver's feasibility tolerance, as CLP would take it: a stress that vanishes
+  // on some contacts leaves them at round-off of either sign (3D N = 2000 from the exact finish: 9
+  // contacts within 1e-14 of zero, 4 of them negative, the next at 2.6e-4), and those count as zero
+  // (the balance is checked on the forces so reported).
   std::pair<double, double> residuals{nan, nan};
-  if (candidate.size() == contact_count && std::all_of(candidate.begin(), candidate.end(), [](double f) { return f >= 0; })) {
-    residuals = net_force_residuals(result.contacts, candidate, packing.size(), d);
+  if (candidate.size() == contact_count &&
+      std::all_of(candidate.begin(), candidate.end(), [](double f) { return f >= -lp_tolerance; })) {
+    std::vector<double> forces = candidate;
+    for (double& f : forces) f = std::max(f, 0.0);
+    residuals = net_force_residuals(result.contacts, forces, packing.size(), d);
     if (residuals.first / count <= lp_tolerance) {
-      result.forces = candidate;
+      result.forces = std::move(forces);
       result.solved = true;
       result.method = "linear_algebra";
     }

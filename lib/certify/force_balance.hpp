@@ -12,7 +12,8 @@
 // The normalisation keeps the zero solution out and fixes the force unit to the mean force.
 // A candidate set of forces (the certificate's self-stress from the rigidity factorisation, seconds
 // at N = 1e4 where the program takes many minutes) is taken instead when it is non-negative and
-// balances to the solver's tolerance: it is then an optimum of the program, which need not run.
+// balances, both to the solver's tolerance (forces within it of zero are set to zero): it is then an
+// optimum of the program, which need not run.
 #include <cstddef>
 #include <string>
 #include <vector>
