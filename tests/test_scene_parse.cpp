@@ -322,7 +322,7 @@ TEST_CASE("the documented error messages are exact") {
         "\"nve\", \"packing_fraction\": ..., \"equilibration_time\": ..., \"time\": ...})");
   CHECK(rejection_message(scene_with({{"box", {{"periodic", false}}}, {"protocol", {{"type", "mc"}}}})) ==
         "box.periodic: the mc protocol runs in periodic boxes only; walls and containers are for the event-driven "
-        "protocols (ls, nve)");
+        "protocols (ls, nve, deposition)");
   CHECK(rejection_message(scene_with(
             {{"particles", {{"count", 5}, {"distribution", {{"type", "list"}, {"radii", {1, 1, 1, 0, 1}}}}}}})) ==
         "particles.distribution.radii[3]: must be > 0, got 0");
