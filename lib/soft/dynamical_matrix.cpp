@@ -81,7 +81,6 @@ VibrationalSpectrum compute_vibrational_spectrum(const Packing& packing, const S
   check_dynamical_matrix_options(options);
   const double started = thread_cpu_seconds();
   VibrationalSpectrum spectrum;
-  spectrum.dimension = packing.dimension;
   spectrum.zero_mode_tolerance = options.zero_mode_tolerance;
   std::vector<std::uint8_t> removed;
   if (options.remove_rattlers) {

@@ -52,7 +52,6 @@ struct DynamicalMatrixOptions {
 struct VibrationalSpectrum {
   std::size_t particles = 0;           // N' in the matrix
   std::size_t rattlers = 0;            // removed (0 unless remove_rattlers)
-  int dimension = 0;
   double zero_mode_tolerance = 0;      // relative, as asked
   std::vector<double> eigenvalues;     // d N', ascending
   std::size_t zero_modes = 0;          // |lambda| <= tolerance lambda_max
