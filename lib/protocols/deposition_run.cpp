@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/cpu_time.hpp"
+#include "core/geometry.hpp"
 #include "core/interrupt.hpp"
 #include "core/validation_error.hpp"
 #include "edmd/calendar_queue.hpp"
@@ -22,9 +23,6 @@ double settled_contact_tolerance(const DepositionProtocol& protocol) {
 }
 
 namespace {
-
-// Particle volume of radius r in dimension d.
-double particle_volume(int d, double r) { return d == 2 ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 
 // The bulk of a deposit (DepositionResult::bulk_packing_fraction): the side walls' clearance from the
 // boundary without the floor and ceiling, and heights within [margin, top - margin].
@@ -48,7 +46,7 @@ void measure_bulk(DepositionResult& result) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double* x = p.position(i);
     if (x[down] < low || x[down] > high || sides.clearance(p.box, x) < deposition_bulk_margin) continue;
-    occupied += particle_volume(p.dimension, p.radii[i]);
+    occupied += ball_volume(p.dimension, p.radii[i]);
     ++result.bulk_particles;
   }
   result.bulk_packing_fraction = volume > 0 ? occupied / volume : std::numeric_limits<double>::quiet_NaN();
