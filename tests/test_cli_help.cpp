@@ -131,7 +131,7 @@ std::string valid_value(const Documented& option) {
   const std::map<std::string, std::string> by_placeholder = {
       {"K", "3"},      {"T", "1"},     {"X", "0.5"},       {"i/n", "0/2"},        {"L1,L2[,L3]", "2,2"},
       {"RHO", "1"},    {"RAD", "0.1"}, {"L,...", "4,6,8"}, {"SECTION,...", "order"}, {"FMT", "json"},
-      {"B", "100"},    {"M", "8"},     {"S", "3"}};
+      {"B", "100"},    {"M", "8"},     {"S", "3"},         {"CONTAINER", "sphere,1"}};
   const auto known = by_placeholder.find(option.value);
   return known != by_placeholder.end() ? known->second : "some-file.json";
 }

@@ -30,6 +30,7 @@
 #include "interop/text_lines.hpp"
 #include "io/packing_json.hpp"
 #include "support/brute_force_overlap.hpp"
+#include "support/external_program.hpp"
 #include "support/jittered_crystal.hpp"
 #include "support/lattices.hpp"
 #include "support/temporary_directory.hpp"
@@ -43,24 +44,11 @@ using hardpack::testing::read_text;
 
 namespace {
 
+using hardpack::testing::find_program;
+using hardpack::testing::run_in;
 using hardpack::testing::TemporaryDirectory;
 
 using hardpack::testing::jittered_crystal;
-
-std::optional<fs::path> find_program(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  for (std::string_view directory : hardpack::split_fields(path ? path : "", ":")) {
-    const fs::path candidate = fs::path(directory) / name;
-    if (fs::exists(candidate)) return candidate;
-  }
-  return std::nullopt;
-}
-
-int run_in(const fs::path& directory, const std::string& command) {
-  const std::string line = "cd '" + directory.string() + "' && " + command + " > client.out 2>&1";
-  const int status = std::system(line.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 // The atom count LAMMPS prints while reading the data file ("  108 atoms").
 std::optional<std::size_t> atoms_read(const std::string& log) {

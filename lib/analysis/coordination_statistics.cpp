@@ -122,7 +122,7 @@ CoordinationStatistics compute_coordination_statistics(const Packing& packing, c
   for (std::size_t p = 0; p < n; ++p)
     if (s.rattler[p]) rattler_volume += ball_volume(packing.dimension, packing.radii[p]);
   s.packing_fraction = packing.packing_fraction();
-  s.rattler_packing_fraction = rattler_volume / packing.box_volume();
+  s.rattler_packing_fraction = rattler_volume / packing.boundary.container_volume(packing.box);  // nu's denominator
   s.backbone_packing_fraction = s.packing_fraction - s.rattler_packing_fraction;
 
   const int most = n > 0 ? *std::max_element(network.coordination.begin(), network.coordination.end()) : 0;

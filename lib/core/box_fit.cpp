@@ -31,14 +31,23 @@ std::string describe_box_misfit(const BoxMisfit& misfit, const std::string& wher
   return text.str();
 }
 
-std::optional<WallCrossing> find_wall_crossing(const Packing& packing) {
+std::optional<WallCrossing> find_wall_crossing(const Packing& packing, double tolerance) {
   if (packing.boundary.fully_periodic(packing.dimension)) return std::nullopt;
   for (std::size_t i = 0; i < packing.size(); ++i) {
     const WallContacts crossed =
-        packing.boundary.wall_contacts(packing.box, packing.position(i), packing.radii[i], -box_fit_round_off);
+        packing.boundary.wall_contacts(packing.box, packing.position(i), packing.radii[i], -tolerance);
     if (!crossed.empty()) return WallCrossing{i, crossed.front()};
   }
   return std::nullopt;
+}
+
+double deepest_wall_overlap(const Packing& packing) {
+  double deepest = 0;
+  if (packing.boundary.fully_periodic(packing.dimension)) return deepest;
+  for (std::size_t i = 0; i < packing.size(); ++i)
+    for (const WallContact& wall : packing.boundary.wall_contacts(packing.box, packing.position(i), packing.radii[i], 0))
+      deepest = std::max(deepest, -wall.relative_gap);
+  return deepest;
 }
 
 std::string describe_wall_crossing(const Packing& packing, const WallCrossing& crossing, const std::string& where) {

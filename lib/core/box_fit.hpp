@@ -32,13 +32,20 @@ std::optional<BoxMisfit> find_box_misfit(const Packing& packing);
 std::string describe_box_misfit(const BoxMisfit& misfit, const std::string& where = "");
 
 // The first particle (in index order) that crosses a wall of the packing's boundary by more than
-// box_fit_round_off of its radius (relative gap below -box_fit_round_off, core/boundary.hpp), with
-// the wall it crosses: the packing readers refuse it.
+// `tolerance` of its radius (relative gap below -tolerance, core/boundary.hpp), with the wall it
+// crosses: the packing readers refuse it. box_fit_round_off for hard particles; a larger tolerance
+// for packings relaxed with soft contacts (convert --overlap-tolerance, a packing file's
+// wall_overlap_tolerance).
 struct WallCrossing {
   std::size_t particle = 0;
   WallContact wall;
 };
-std::optional<WallCrossing> find_wall_crossing(const Packing& packing);
+std::optional<WallCrossing> find_wall_crossing(const Packing& packing, double tolerance = box_fit_round_off);
+
+// The deepest overlap of a particle with a wall, as a fraction of its radius (minus the most negative
+// relative gap; 0 when no particle overlaps a wall): what a packing file's wall_overlap_tolerance
+// must be for the packing to read back.
+double deepest_wall_overlap(const Packing& packing);
 
 // "particle 7 (radius 0.5) crosses the wall z_low (relative gap -0.2)", with `where` as above.
 std::string describe_wall_crossing(const Packing& packing, const WallCrossing& crossing, const std::string& where = "");

@@ -76,7 +76,11 @@ ImportedPacking read_packing(const std::string& path, PackingFormat format, cons
   switch (format) {
     case PackingFormat::json: {
       ImportedPacking imported;
-      imported.packing = load_packing(path);
+      PackingDocument loaded = load_packing_document(path);
+      imported.packing = std::move(loaded.packing);
+      const auto units = loaded.document.find("units");
+      if (units != loaded.document.end() && units->is_object() && units->contains("length") && (*units)["length"].is_string())
+        imported.length_unit = (*units)["length"].get<std::string>();
       return imported;
     }
     case PackingFormat::lammps_data: return read_lammps_data(path, options);
@@ -95,12 +99,13 @@ void refuse(const std::string& option, const std::string& reason) { throw Valida
 
 ImportedPacking import_packing(const std::string& path, PackingFormat format, const ReadOptions& options) {
   ImportedPacking imported = read_packing(path, format, options);
-  if (const auto crossing = find_wall_crossing(imported.packing))
+  // A json packing's reader has checked its walls already, at the file's own wall_overlap_tolerance.
+  const auto crossing =
+      format == PackingFormat::json ? std::nullopt : find_wall_crossing(imported.packing, options.wall_overlap_tolerance);
+  if (crossing)
     throw ValidationError(path + ": " +
                           describe_wall_crossing(imported.packing, *crossing, imported.where(crossing->particle)) +
-                          (format == PackingFormat::lammps_dump
-                               ? " (a shrink-wrapped boundary, s or m, bounds the atoms' centres, not the walls)"
-                               : ""));
+                          (imported.wall_crossing_hint.empty() ? "" : " (" + imported.wall_crossing_hint + ")"));
   if (const auto misfit = find_box_misfit(imported.packing))
     throw ValidationError(path + ": " + describe_box_misfit(*misfit, imported.where(misfit->particle)));
   if (options.scale != 1) scale_lengths(imported.packing, options.scale);
@@ -117,6 +122,11 @@ void check_options_apply(PackingFormat from, PackingFormat to, const ConversionR
     refuse("--xyzd-diameters", input + " (only to xyzd)");
   if (request.density && to != PackingFormat::lammps_data)
     refuse("--density", "does not apply to " + packing_format_name(to) + " output (only to lammps-data)");
+  if (request.read.container && from != PackingFormat::lammps_dump && from != PackingFormat::lammps_data)
+    refuse("--container", input + " (only to lammps-dump and lammps-data, which cannot hold one)");
+  if (request.input_snippets && to != PackingFormat::lammps_data)
+    refuse("--liggghts-input, --lammps-input", "do not apply to " + packing_format_name(to) +
+                                                   " output (only to lammps-data, which they read)");
   if (request.contact_forces && from != PackingFormat::lammps_dump && from != PackingFormat::lammps_data)
     refuse("--contact-forces", input + ": the forces name atoms by their LAMMPS IDs, so the packing must be a lammps-dump or lammps-data file");
   if (request.contact_forces && to != PackingFormat::json)
@@ -150,6 +160,11 @@ void export_packing(const std::string& path, PackingFormat format, const Packing
     case PackingFormat::json: {
       nlohmann::json document = packing_to_json(packing);
       if (options.json_members.is_object()) document.update(options.json_members);
+      // A packing relaxed with soft contacts may overlap its walls: the file says how deeply, or it
+      // would not read back (io/packing_json.hpp).
+      document.erase("wall_overlap_tolerance");
+      if (const double overlap = deepest_wall_overlap(packing); overlap > box_fit_round_off)
+        document["wall_overlap_tolerance"] = overlap;
       save_json(path, document);
       return;
     }

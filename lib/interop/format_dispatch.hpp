@@ -22,8 +22,9 @@ PackingFormat packing_format_of_path(const std::string& path);
 std::string packing_format_list();
 
 // Reads any format, then multiplies every length by options.scale (scale_lengths). A particle wider
-// than the box (core/box_fit.hpp) is a ValidationError naming the file, the particle and where it is
-// in the file.
+// than the box, or one crossing a wall by more than options.wall_overlap_tolerance (core/box_fit.hpp;
+// a json packing: by more than its own wall_overlap_tolerance), is a ValidationError naming the
+// file, the particle and where it is in the file.
 ImportedPacking import_packing(const std::string& path, PackingFormat format, const ReadOptions& options);
 
 // What a conversion asks of the formats besides reading and writing them.
@@ -31,12 +32,14 @@ struct ConversionRequest {
   ReadOptions read;
   bool density = false;         // a LAMMPS data density was given
   bool contact_forces = false;  // a dump local file of contact forces is to be imported
+  bool input_snippets = false;  // a LIGGGHTS or LAMMPS input with the walls is to be written (interop/lammps_input.hpp)
 };
 
 // Options that do not apply to the input or output format are errors, never ignored: ValidationError
 // naming the option and the format. --wrap: every input but json and xyzd (which are in [0, L) or
 // always wrapped); --box: every input but json and extxyz; --xyzd-diameters: xyzd input; --density:
-// lammps-data output; contact forces: lammps-dump or lammps-data input (their atom IDs) to json output.
+// lammps-data output; contact forces: lammps-dump or lammps-data input (their atom IDs) to json output;
+// --container: lammps-dump or lammps-data input; input snippets: lammps-data output.
 void check_options_apply(PackingFormat from, PackingFormat to, const ConversionRequest& request);
 
 // Overlaps are errors for a hard-particle packing: throws ValidationError naming the file, the
@@ -48,7 +51,9 @@ struct WriteOptions {
   nlohmann::json json_members;       // extra members of a JSON packing (provenance, source)
 };
 
-// Writes atomically; .xyzd also writes the .nfo beside it.
+// Writes atomically; .xyzd also writes the .nfo beside it. A json packing whose particles overlap
+// its walls by more than box_fit_round_off gets wall_overlap_tolerance, the deepest overlap
+// (deepest_wall_overlap), so that it reads back.
 void export_packing(const std::string& path, PackingFormat format, const Packing& packing, const WriteOptions& options);
 
 }  // namespace hardpack

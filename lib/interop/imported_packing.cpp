@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/geometry.hpp"
 #include "interop/text_lines.hpp"
@@ -115,6 +116,14 @@ ImportedPacking packing_from_records(const std::vector<ParticleRecord>& records,
     result.ids.push_back(record.id);
   }
   if (flat) result.note = "every z is 0 in a z range straddling 0: read as a 2D packing";
+  if (options.container) {
+    result.packing.boundary.container = options.container;
+    try {
+      check_boundary(result.packing.boundary, result.packing.box);
+    } catch (const std::invalid_argument& error) {
+      throw ValidationError(path + ": --container: " + error.what());
+    }
+  }
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/box_fit.hpp"
 #include "core/packing.hpp"
 
 namespace hardpack {
@@ -26,6 +27,12 @@ struct ReadOptions {
   std::vector<double> box;
   XyzdDiameters xyzd_diameters = XyzdDiameters::automatic;
   double scale = 1;            // every length read is multiplied by this (scale_lengths)
+  // A particle crossing a wall by more than this of its radius (relative gap below minus it) is
+  // refused (core/box_fit.hpp): box_fit_round_off for hard particles, more for soft relaxations.
+  double wall_overlap_tolerance = box_fit_round_off;
+  // The container of a LAMMPS dump or of a data file whose title gives none (neither can hold one),
+  // in the file's units, centred on its box.
+  std::optional<Container> container;
 };
 
 struct ImportedPacking {
@@ -36,6 +43,8 @@ struct ImportedPacking {
   std::optional<std::uint64_t> timestep;  // of the snapshot read from a LAMMPS dump
   std::string note;                    // how the importer read the file, when it had to choose
   std::vector<std::string> warnings;   // what the user should know about the file's precision
+  std::string length_unit;             // a json packing's units.length ("final_mean_diameter"), if it names one
+  std::string wall_crossing_hint;      // why a particle may cross a wall, for the refusal (a shrink-wrapped dump)
 
   // "line 12", "byte 320", or "particle 3" when origins are not known.
   std::string where(std::size_t particle) const;
@@ -76,7 +85,8 @@ struct BoxBounds {
 // options.box, when given, replaces each length hi - lo and must agree with it to the written
 // digits: |L - (hi - lo)| <= half_unit(lo) + half_unit(hi) (plus 4 ulp); bounds without their text
 // (extended XYZ) refuse it. Without it, bounds that are not written at full precision leave a
-// warning that says to pass --box. The packing's boundary is periodic along bounds.periodic.
+// warning that says to pass --box. The packing's boundary is periodic along bounds.periodic, with
+// options.container (check_boundary refusing it: "path: --container: ...").
 ImportedPacking packing_from_records(const std::vector<ParticleRecord>& records, const BoxBounds& bounds,
                                      const std::string& path, const ReadOptions& options);
 

@@ -203,6 +203,8 @@ ImportedPacking read_lammps_data(const std::string& path, const ReadOptions& opt
   sort_by_id(atoms, path, "atom-ID");
   ImportedPacking imported = packing_from_records(atoms, header.bounds, path, options);
   if (titled && titled->container) {
+    if (options.container && options.container != titled->container)
+      fail_at_line(path, 1, "--container disagrees with the container the title gives");
     imported.packing.boundary.container = titled->container;
     try {
       check_boundary(imported.packing.boundary, imported.packing.box);

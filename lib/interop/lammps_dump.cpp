@@ -15,9 +15,12 @@ struct Snapshot {
   std::optional<std::uint64_t> atoms;
   std::optional<BoxBounds> bounds;
   std::optional<std::uint64_t> timestep;
+  std::string shrink_wrapped;  // "z 'fs'" for the axes with an s or m bound, if any
+  std::uint64_t bounds_line = 0;
 };
 
-BoxBounds read_box_bounds(TextLines& lines, const std::vector<std::string_view>& flags) {
+BoxBounds read_box_bounds(TextLines& lines, const std::vector<std::string_view>& flags, Snapshot& snapshot) {
+  snapshot.bounds_line = lines.number();
   if (std::find(flags.begin(), flags.end(), "xy") != flags.end()) lines.fail("triclinic boxes (xy xz yz tilt) are not supported");
   if (flags.size() != 3) lines.fail("expected three boundary flags after BOX BOUNDS, such as 'pp pp pp'");
   BoxBounds bounds;
@@ -31,6 +34,9 @@ BoxBounds read_box_bounds(TextLines& lines, const std::vector<std::string_view>&
       lines.fail("boundary '" + std::string(flag) + "' along " + "xyz"[a] +
                  ": expected 'pp' (periodic) or two of f, s, m (walls at the bounds)");
     bounds.periodic[a] = false;
+    if (flag != "ff")
+      snapshot.shrink_wrapped += (snapshot.shrink_wrapped.empty() ? "" : ", ") + std::string(1, "xyz"[a]) + " '" +
+                                 std::string(flag) + "'";
   }
   for (int a = 0; a < 3; ++a) {
     const std::string axis(1, "xyz"[a]);
@@ -89,6 +95,10 @@ ImportedPacking read_atoms(TextLines& lines, const std::vector<std::string_view>
   sort_by_id(atoms, lines.path(), "id");
   ImportedPacking result = packing_from_records(atoms, *snapshot.bounds, lines.path(), options);
   result.timestep = snapshot.timestep;
+  if (!snapshot.shrink_wrapped.empty())
+    result.wall_crossing_hint = "line " + std::to_string(snapshot.bounds_line) + ", BOX BOUNDS, is shrink-wrapped along " +
+                                snapshot.shrink_wrapped +
+                                ": such a bound follows the atoms' centres, not the walls; dump a run with f bounds at the walls";
   return result;
 }
 
@@ -122,7 +132,7 @@ ImportedPacking read_lammps_dump(const std::string& path, const ReadOptions& opt
     } else if (item == "NUMBER" && words->size() == 3 && (*words)[1] == "OF" && (*words)[2] == "ATOMS") {
       snapshot.atoms = dump_item_count(lines, "the number of atoms");
     } else if (item == "BOX" && words->size() >= 2 && (*words)[1] == "BOUNDS") {
-      snapshot.bounds = read_box_bounds(lines, {words->begin() + 2, words->end()});
+      snapshot.bounds = read_box_bounds(lines, {words->begin() + 2, words->end()}, snapshot);
     } else if (item == "ATOMS") {
       last = read_atoms(lines, {words->begin() + 1, words->end()}, snapshot, options);
     } else {

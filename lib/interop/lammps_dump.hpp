@@ -1,6 +1,9 @@
 #pragma once
 // LAMMPS dump files ("dump custom ... id x y z radius"): how a packing relaxed in LAMMPS or LIGGGHTS
-// comes back. Only orthogonal, fully periodic boxes ("BOX BOUNDS pp pp pp"); the last snapshot of
+// comes back. Orthogonal boxes only; per axis "pp" is periodic and two of f, s, m (fixed,
+// shrink-wrapped, shrink-wrapped with a minimum) are walls at the bounds. A shrink-wrapped bound
+// follows the atoms' centres, not the walls: a particle that then crosses it is refused naming the
+// BOX BOUNDS line. A dump holds no container: ReadOptions::container gives it. The last snapshot of
 // the file is read, its atoms ordered by id.
 #include <string>
 

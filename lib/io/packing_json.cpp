@@ -1,5 +1,6 @@
 #include "io/packing_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -159,6 +160,15 @@ void write_readable(const json& value, int depth, std::string& out) {
   out += '\n' + std::string(2 * depth, ' ') + (object ? '}' : ']');
 }
 
+// The optional "wall_overlap_tolerance" (a finite number in [0, 1)), else box_fit_round_off.
+double wall_overlap_tolerance(const json& document) {
+  const auto found = document.find("wall_overlap_tolerance");
+  if (found == document.end()) return box_fit_round_off;
+  const double tolerance = finite_number(*found, "wall_overlap_tolerance");
+  if (!(tolerance >= 0 && tolerance < 1)) reject("wall_overlap_tolerance", "must lie in [0, 1)", *found);
+  return std::max(tolerance, box_fit_round_off);
+}
+
 }  // namespace
 
 json packing_to_json(const Packing& packing) {
@@ -191,7 +201,7 @@ Packing packing_from_json(const json& document) {
   const json& particles = member(document, "", "particles");
   packing.radii = radii_from_json(particles);
   packing.positions = positions_from_json(particles, packing);
-  if (const auto crossing = find_wall_crossing(packing))
+  if (const auto crossing = find_wall_crossing(packing, wall_overlap_tolerance(document)))
     throw ValidationError(entry_path("particles.positions", crossing->particle) + ": " +
                           describe_wall_crossing(packing, *crossing));
   if (const auto misfit = find_box_misfit(packing))

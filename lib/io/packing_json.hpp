@@ -17,7 +17,9 @@ nlohmann::json packing_to_json(const Packing& packing);
 // Reads a packing document, validating it: wrong format or version, missing or mistyped fields, a
 // dimension other than 2 or 3, box lengths <= 0, a container that check_boundary refuses, N = 0,
 // radii <= 0, non-finite numbers, positions outside [0, L) (along a walled axis [0, L]), a particle
-// through a wall by more than box_fit_round_off of its radius and a particle wider than a periodic
+// through a wall by more than the document's optional "wall_overlap_tolerance" of its radius
+// (relative gap below minus it; at least and by default box_fit_round_off: hard particles; convert
+// writes it for packings relaxed with soft contacts) and a particle wider than a periodic
 // box length (core/box_fit.hpp) are rejected with a ValidationError naming the field. Files written
 // before walls (every axis periodic, no container) read as before.
 Packing packing_from_json(const nlohmann::json& document);

@@ -84,6 +84,7 @@ struct FabricAnalysis : AnalysisResults {
 
 py::dict fabric_results(const FabricAnalysis& self, const PythonPacking& packing) {
   const Packing& p = packing.packing;
+  require_periodic(p, "Fabric");
   const ChosenContactTolerance tolerance = packing.contact_tolerance(self.tolerance);
   const ContactNetwork network = compute_contact_network(p, {.gap_tolerance = tolerance.value});
   const RattlerClassification rattlers = classify_rattlers(p, network, self.rattlers);
@@ -109,6 +110,7 @@ struct Radial : AnalysisResults {
 };
 
 py::dict radial_results(const Radial& self, const PythonPacking& packing) {
+  require_periodic(packing.packing, "RadialDistribution");
   RadialDistribution computed;
   {
     py::gil_scoped_release release;
@@ -127,6 +129,7 @@ struct ModifiedRadial : AnalysisResults {
 };
 
 py::dict modified_radial_results(const ModifiedRadial& self, const PythonPacking& packing) {
+  require_periodic(packing.packing, "ModifiedRadialDistribution");
   const SharedResult<ModifiedRadialDistribution> r(compute_modified_radial_distribution(packing.packing, self.options));
   return py::dict("R"_a = r->radius, "Delta"_a = r.view(r->delta), "g_z"_a = r.view(r->g_z), "Z_g"_a = r->z_g,
                   "Delta_g"_a = r->delta_g);

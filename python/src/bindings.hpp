@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 
 #include "analysis/contact_network.hpp"
+#include "core/packing.hpp"
 #include "core/validation_error.hpp"
 
 namespace hardpack::python {
@@ -33,6 +34,15 @@ T choice_named(const std::string& keyword, const std::string& name, std::initial
 inline RattlerRule rattler_rule_named(const std::string& name) {
   return choice_named<RattlerRule>("rattlers", name, {{rattler_rule_name(RattlerRule::once), RattlerRule::once},
                                                       {rattler_rule_name(RattlerRule::iterative), RattlerRule::iterative}});
+}
+
+// The analyses that assume a periodic box (fabric and g(r) divide by the box volume, the radical
+// tessellation is periodic) refuse a packing with walls or a container, as `hardpack analyze` skips
+// their sections: a ValidationError naming the class.
+inline void require_periodic(const Packing& packing, const std::string& analysis) {
+  if (!packing.boundary.fully_periodic(packing.dimension))
+    throw ValidationError(analysis + ": assumes a periodic box; the packing has walls or a container (not yet supported; "
+                          "hardpack analyze skips this section too)");
 }
 
 // The pairs (M, 2) uint32 and relative gaps (M,) of contacts, read-only views kept alive by `owner`.

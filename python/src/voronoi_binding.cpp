@@ -33,6 +33,7 @@ struct Voronoi : AnalysisResults {
 };
 
 py::dict voronoi_results(Voronoi& self, const PythonPacking& packing) {
+  require_periodic(packing.packing, "Voronoi");
   VoronoiResult computed;
   {
     py::gil_scoped_release release;
@@ -70,6 +71,7 @@ struct Triclinic : AnalysisResults {
 
 py::dict triclinic_results(const Triclinic& self, const PythonPacking& packing) {
   if (packing.packing.dimension != 3) throw ValidationError("Triclinic: triclinic cells are built from tetrahedra of a 3D packing");
+  require_periodic(packing.packing, "Triclinic");
   const ChosenContactTolerance tolerance = packing.contact_tolerance(self.tolerance);
   // Below this the contact gaps alone open angles by more than the tolerance (voronoi/triclinic_cells.hpp).
   if (self.options.angle_tolerance < smallest_angle_tolerance(tolerance.value))

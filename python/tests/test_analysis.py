@@ -162,3 +162,21 @@ def test_certify_as_the_cli(packing_3d_path, tmp_path):
     run_cli("certify", packing_3d_path, "-o", output)
     expected = json.loads(output.read_text())
     assert certificate["verdict"] == expected["verdict"] == "jammed"
+
+
+def test_periodic_only_analyses_refuse_walls_as_analyze_skips_them():
+    """Fabric and g(r) divide by the box volume and the tessellation is periodic: for a walled packing
+    they raise, as `hardpack analyze` skips their sections; contacts use the container's volume."""
+    positions = np.array([[3, 3, 0.5], [3, 3, 1.5], [3, 3, 2.5]])
+    walled = hardpack.Packing(positions, [0.5] * 3, (6.0, 6.0, 10.0), periodic=(False, False, False),
+                              container={"type": "cylinder", "axis": "z", "radius": 3})
+    for computation in (analysis.Fabric(), analysis.RadialDistribution(), analysis.ModifiedRadialDistribution(),
+                        analysis.Voronoi(), analysis.Triclinic()):
+        with pytest.raises(hardpack.ValidationError, match=type(computation).__name__ + ": assumes a periodic box"):
+            computation.compute(walled)
+    contacts = analysis.Contacts(tolerance=1e-9).compute(walled)
+    # nu over the container: 3 (4/3 pi / 8) / (90 pi) = 1/180; each sphere has at most 2 contacts,
+    # so all are rattlers and nu_r is all of nu (over the same volume), nu* = 0.
+    assert contacts.nu == pytest.approx(1 / 180, rel=1e-15)
+    assert contacts.nu_r == pytest.approx(1 / 180, rel=1e-15)
+    assert contacts.nu_star == pytest.approx(0, abs=1e-17)

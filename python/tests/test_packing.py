@@ -138,3 +138,46 @@ def test_overlaps_are_refused_as_convert_refuses_them(tmp_path):
     with pytest.raises(hardpack.ValidationError, match="overlapping pair"):
         hardpack.Packing.load(str(path), box=(3.0, 3.0))
     assert len(hardpack.Packing.load(str(path), box=(3.0, 3.0), overlap_tolerance=None)) == 2
+
+
+def can():
+    """Three spheres of radius 0.5 in a closed can along z (radius 3, box 6 x 6 x 10), each touching a wall."""
+    positions = np.array([[3, 3, 0.5], [5.5, 3, 9.5], [0.5, 3, 5.125]])
+    return hardpack.Packing(positions, [0.5] * 3, (6.0, 6.0, 10.0), periodic=(False, False, False),
+                            container={"type": "cylinder", "axis": "z", "radius": 3})
+
+
+def test_the_boundary_as_the_packing_file_holds_it(tmp_path):
+    packing = can()
+    assert packing.periodic == (False, False, False)
+    assert packing.container == {"type": "cylinder", "axis": "z", "radius": 3.0}
+    # The packing fraction is over the container: 3 (4/3 pi 0.5^3) / (pi 3^2 10) = 1 / 180.
+    assert packing.container_volume == np.pi * 9 * 10
+    assert packing.packing_fraction == pytest.approx(1 / 180, rel=1e-15)
+    periodic = hardpack.Packing(np.array([[0.5, 0.5], [1.5, 1.5]]), [0.5, 0.5], (2.0, 2.0))
+    assert periodic.periodic == (True, True) and periodic.container is None and periodic.container_volume == 4.0
+    # Through the file and back, as python's json module reads it.
+    packing.save(str(tmp_path / "can.json"))
+    document = json.loads((tmp_path / "can.json").read_text())
+    assert document["box"]["periodic"] == [False, False, False]
+    assert document["container"] == {"type": "cylinder", "axis": "z", "radius": 3.0}
+    again = hardpack.Packing.load(str(tmp_path / "can.json"))
+    assert again.periodic == packing.periodic and again.container == packing.container
+    # A dump cannot hold the container: load takes it as convert's --container does.
+    hardpack.Packing(packing.positions, packing.radii, packing.box, periodic=(False, False, False)).save(
+        str(tmp_path / "can.dump"))
+    dumped = hardpack.Packing.load(str(tmp_path / "can.dump"), container={"type": "cylinder", "radius": 3})
+    assert dumped.container == packing.container and np.array_equal(dumped.positions, packing.positions)
+
+
+def test_a_bad_boundary_is_refused_naming_the_key():
+    positions = np.array([[3, 3, 0.5], [5.5, 3, 9.5]])
+    with pytest.raises(hardpack.ValidationError, match="periodic: must hold 3 flags"):
+        hardpack.Packing(positions, [0.5] * 2, (6.0, 6.0, 10.0), periodic=(False, False))
+    with pytest.raises(hardpack.ValidationError, match="container: the container bounds the box along x, which must then be walled"):
+        hardpack.Packing(positions, [0.5] * 2, (6.0, 6.0, 10.0), container={"type": "cylinder", "radius": 3})
+    with pytest.raises(hardpack.ValidationError, match=r"particles\.positions\[1\]: .*crosses the wall container"):
+        hardpack.Packing(positions, [0.5] * 2, (6.0, 6.0, 10.0), periodic=(False, False, True),
+                         container={"type": "cylinder", "radius": 2.5})
+    with pytest.raises(hardpack.ValidationError, match=r"container\.type: must be one of"):
+        hardpack.Packing(positions, [0.5] * 2, (6.0, 6.0, 10.0), periodic=(False, False, True), container={"type": "cone"})
