@@ -8,6 +8,8 @@
 // mass stays within a small fraction of a diameter; analyze's contacts and wall contacts are the
 // overlapping pairs and particle-wall overlaps counted here by brute force. The LAMMPS snippet
 // (fix wall/gran, wall/gran/region) runs too. Each part skips, saying so, when its program is absent.
+// Without a program: a sphere container, which LIGGGHTS has no wall for, is refused with nothing
+// written, and the snippets apply to data file output only.
 #include <doctest/doctest.h>
 
 #include <chrono>
@@ -19,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "interop/format_dispatch.hpp"
 #include "interop/text_lines.hpp"
 #include "io/packing_json.hpp"
 #include "support/cli_analysis.hpp"
@@ -223,4 +226,31 @@ TEST_CASE("LAMMPS runs hardpack's wall snippet: fix wall/gran planes and the cyl
   for (double r : relaxed.radii) weight += 4.0 / 3 * std::numbers::pi * r * r * r;
   CHECK(deepest_side < weight / 20000 / relaxed.radii[0]);
   CHECK(std::abs(centre_of_mass_height(deposit) - centre_of_mass_height(relaxed)) < 0.05);
+}
+
+TEST_CASE("convert: a sphere container has no LIGGGHTS wall and nothing is written; snippets need a data file") {
+  const TemporaryDirectory dir("hardpack-interop-snippet-refusals");
+  Packing ball;
+  ball.dimension = 3;
+  ball.box = {6, 6, 6};
+  ball.boundary.periodic = {false, false, false};
+  ball.boundary.container = hardpack::Container{hardpack::Container::Shape::sphere, 2, 3};
+  ball.positions = {3, 3, 3, 3, 3, 4.5, 3, 3, 1.5};
+  ball.radii = {0.5, 0.5, 0.5};
+  hardpack::export_packing((dir / "ball.json").string(), hardpack::PackingFormat::json, ball, {});
+  const auto refused = run_cli(dir, {"convert", (dir / "ball.json").string(), (dir / "ball.data").string(), "--liggghts-input",
+                                     (dir / "walls.in").string()}, 60);
+  CHECK(refused.status == 2);
+  CHECK(refused.errors.find("--liggghts-input: LIGGGHTS's wall/gran primitives are planes and cylinders") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "ball.data"));
+  CHECK_FALSE(fs::exists(dir / "walls.in"));
+  // LAMMPS's region sphere serves.
+  const auto lammps = run_cli(dir, {"convert", (dir / "ball.json").string(), (dir / "ball.data").string(), "--lammps-input",
+                                    (dir / "walls.in").string()}, 60);
+  CHECK(lammps.status == 0);
+  CHECK(read_text(dir / "walls.in").find("region hardpack_container sphere 3 3 3 3 side in units box\n") != std::string::npos);
+  const auto not_data = run_cli(dir, {"convert", (dir / "ball.json").string(), (dir / "ball.dump").string(), "--lammps-input",
+                                      (dir / "other.in").string()}, 60);
+  CHECK(not_data.status == 2);
+  CHECK(not_data.errors.find("--liggghts-input, --lammps-input: do not apply to lammps-dump output") != std::string::npos);
 }
