@@ -3,8 +3,7 @@
 // and LIGGGHTS read with read_data. The box is [0, L) on each axis; a data file cannot say whether it
 // is periodic, so the title line says which boundary command to use: "boundary p p p", or f along
 // walled axes ("boundary p p f"), and a container after it ("container cylinder z 3.5", "container
-// sphere 4": centred on the box; LAMMPS needs a wall for it, e.g. fix wall/region on a region
-// cylinder). read_lammps_data takes the boundary and container back from a title hardpack wrote
+// sphere 4": centred on the box; the programs need walls for it: interop/lammps_input.hpp writes them). read_lammps_data takes the boundary and container back from a title hardpack wrote
 // ("LAMMPS data file from hardpack: ..."); any other file is read as periodic. 2D packings are
 // written for "dimension 2": z = 0 and z bounds -0.5 0.5, periodic along z as LAMMPS requires.
 #include <string>

@@ -68,7 +68,7 @@ std::string lammps_walls_input(const Packing& packing, const LammpsInputContext&
   const std::string model = " ${hardpack_wall_model} ";
   std::string text = read_data_lines(packing, context, "LAMMPS",
                                      "define the string variable hardpack_wall_model (the wall/gran\n# model and its "
-                                     "coefficients, e.g. \"hertz/history 2000 NULL 50 NULL 0.5 1\") before the include.");
+                                     "coefficients, e.g. \"hooke/history 20000 NULL 50 NULL 0.5 1\") before the include.");
   for (int a = 0; a < packing.dimension; ++a)
     if (boundary.has_planar_walls(a))
       text += "fix hardpack_walls_" + axis_name(a) + " all wall/gran" + model + axis_name(a) + "plane 0 " +

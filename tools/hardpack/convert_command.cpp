@@ -9,8 +9,8 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
-#include "interop/contact_forces.hpp"
 #include "core/boundary_json.hpp"
+#include "interop/contact_forces.hpp"
 #include "interop/format_dispatch.hpp"
 #include "interop/lammps_input.hpp"
 #include "interop/text_lines.hpp"
