@@ -35,7 +35,8 @@ std::vector<std::uint8_t> all_members(const Packing& packing) { return std::vect
 
 ContactRigidity rigidity_of_all_contacts(const Packing& packing, const hardpack::ContactRigidityOptions& options = {}) {
   const auto members = all_members(packing);
-  return hardpack::compute_contact_rigidity(packing, hardpack::backbone_pairs(packing, members, 1e-9), members, 0,
+  return hardpack::compute_contact_rigidity(packing, hardpack::backbone_pairs(packing, members, 1e-9), members,
+                                            hardpack::pin_particle(packing.dimension, 0),
                                             options);
 }
 
@@ -115,8 +116,9 @@ TEST_CASE("a jammed LS packing: eigenvalue and self-stress agree with dense deco
   CHECK(c.rigidity.smallest_eigenvalue < eigenvalues[1]);
   hardpack::ContactRigidityOptions converged;
   converged.iterations = 100;
+  const hardpack::RigidMotionGauge pinned = hardpack::pin_particle(jammed.packing.dimension, pin);
   const ContactRigidity precise = hardpack::compute_contact_rigidity(
-      jammed.packing, contacts, backbone, pin, converged);
+      jammed.packing, contacts, backbone, pinned, converged);
   CHECK(precise.smallest_eigenvalue == doctest::Approx(eigenvalues[0]).epsilon(1e-9));
 
   // The self-stress: the null vector of R^T (smallest singular value), scaled to mean 1.
@@ -133,9 +135,9 @@ TEST_CASE("a jammed LS packing: eigenvalue and self-stress agree with dense deco
   // Less one contact: d (N' - 1) rows for as many degrees of freedom, minimally rigid. Less two: a
   // kernel beyond the translations.
   const std::vector<BackbonePair> one_less(contacts.begin() + 1, contacts.end());
-  CHECK(hardpack::compute_contact_rigidity(jammed.packing, one_less, backbone, pin).rigid);
+  CHECK(hardpack::compute_contact_rigidity(jammed.packing, one_less, backbone, pinned).rigid);
   const std::vector<BackbonePair> two_less(contacts.begin() + 2, contacts.end());
-  const ContactRigidity floppy = hardpack::compute_contact_rigidity(jammed.packing, two_less, backbone, pin);
+  const ContactRigidity floppy = hardpack::compute_contact_rigidity(jammed.packing, two_less, backbone, pinned);
   CHECK_FALSE(floppy.rigid);
   CHECK(floppy.smallest_eigenvalue < 1e-12);
 }

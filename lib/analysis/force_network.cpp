@@ -52,7 +52,8 @@ std::vector<ContactForceVector> force_bearing(const std::vector<ContactForceVect
   return bearing;
 }
 
-const ForceNetwork& ForceNetworkAnalysis::compute(const Packing& packing, const std::vector<ContactForceVector>& contacts) {
+const ForceNetwork& ForceNetworkAnalysis::compute(const Packing& packing, const std::vector<ContactForceVector>& contacts,
+                                                  const std::vector<WallForceVector>& walls) {
   const std::size_t n = packing.size();
   const int d = packing.dimension;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -62,6 +63,10 @@ const ForceNetwork& ForceNetworkAnalysis::compute(const Packing& packing, const 
     if (!std::isfinite(c.force) || c.force < 0) throw std::invalid_argument(which + ": force must be finite and >= 0");
     if (std::hypot(c.branch[0], c.branch[1], c.branch[2]) == 0) throw std::invalid_argument(which + ": zero branch vector");
   }
+  for (const WallForceVector& w : walls)
+    if (w.particle >= n || !std::isfinite(w.force) || w.force < 0 || std::hypot(w.lever[0], w.lever[1], w.lever[2]) == 0)
+      throw std::invalid_argument("force network: wall contact of particle " + std::to_string(w.particle) +
+                                  ": not a particle of the packing, a force not finite and >= 0, or a zero lever");
   const std::vector<ContactForceVector> bearing_contacts = force_bearing(contacts);
   std::vector<const ContactForceVector*> bearing;
   for (const ContactForceVector& c : bearing_contacts) bearing.push_back(&c);
@@ -98,13 +103,20 @@ const ForceNetwork& ForceNetworkAnalysis::compute(const Packing& packing, const 
 
   r.stress.assign(static_cast<std::size_t>(d * d), 0.0);
   std::vector<double> net(n * d, 0.0);
-  const double volume = packing.box_volume();
+  const double volume = packing.boundary.container_volume(packing.box);  // the box's in a periodic box
   for (const ContactForceVector* c : bearing) {
     const double length = std::hypot(c->branch[0], c->branch[1], c->branch[2]);
     for (int a = 0; a < d; ++a) {
       for (int b = 0; b < d; ++b) r.stress[a * d + b] += c->branch[a] * c->branch[b] * (c->force / length) / volume;
       net[c->i * d + a] -= c->force * c->branch[a] / length;  // a repulsive force pushes i away from j
       net[c->j * d + a] += c->force * c->branch[a] / length;
+    }
+  }
+  for (const WallForceVector& w : walls) {
+    const double length = std::hypot(w.lever[0], w.lever[1], w.lever[2]);
+    for (int a = 0; a < d; ++a) {
+      for (int b = 0; b < d; ++b) r.stress[a * d + b] += w.lever[a] * w.lever[b] * (w.force / length) / volume;
+      net[w.particle * d + a] -= w.force * w.lever[a] / length;  // the wall pushes its particle away
     }
   }
   for (std::size_t p = 0; p < n; ++p)

@@ -23,6 +23,16 @@ struct ContactForceVector {
   double force;
 };
 
+// A wall contact with its force (packings with walls): the lever from the particle's centre to the
+// contact point (r_i times the unit vector towards the wall) and the force F >= 0 with which the
+// wall pushes the particle along minus the lever.
+struct WallForceVector {
+  std::uint32_t particle;
+  int wall;                      // core/boundary.hpp's id
+  std::array<double, 3> lever;   // first `dimension` entries
+  double force;
+};
+
 // The contact of an imported (i, j, |F|): the branch vector is the minimum image of x_j - x_i.
 ContactForceVector minimum_image_contact(const Packing& packing, std::uint32_t i, std::uint32_t j, double force);
 
@@ -50,9 +60,12 @@ struct ForceNetworkOptions {
 //            (the graph-theoretic Betti number: beta_0 plus the isolated particles);
 //   stress   sigma = (1/V) sum_c l_c (x) F_c n_c, l_c the branch vector and n_c = l_c / |l_c|: the
 //            contact part of the Cauchy stress, compression positive (symmetric by construction);
+//            V is the container volume (the box's in a periodic box), and with walls each wall contact adds its lever l (x) F l / |l|
+//            (Love's formula: its particle's end only);
 //   pressure tr(sigma) / d, and deviator sigma - pressure I;
-//   largest_net_force  the largest |sum_c F_c n_c| on one particle over <F>: 0 when every particle is
-//            in force balance.
+//   largest_net_force  the largest |sum_c F_c n_c| on one particle over <F>, wall forces included: 0
+//            when every particle is in force balance.
+// Wall contacts count in nothing else (z_m, beta_0 and <F> are of the particle network).
 // Forces enter in their own unit: sigma is in that unit per length^(d-1).
 struct ForceNetwork {
   std::vector<int> z_m;
@@ -71,7 +84,8 @@ class ForceNetworkAnalysis {
   explicit ForceNetworkAnalysis(ForceNetworkOptions options = {}) : options_(options) {}
   // Throws std::invalid_argument when a contact names a particle outside the packing, a force is
   // negative or not finite, or a branch vector is zero.
-  const ForceNetwork& compute(const Packing& packing, const std::vector<ContactForceVector>& contacts);
+  const ForceNetwork& compute(const Packing& packing, const std::vector<ContactForceVector>& contacts,
+                              const std::vector<WallForceVector>& walls = {});
   const ForceNetwork& result() const { return result_; }
 
  private:

@@ -10,7 +10,9 @@
 #include <boost/random/normal_distribution.hpp>
 
 #include "certify/backbone_pairs.hpp"
+#include "certify/rigid_motion_gauge.hpp"
 #include "certify/sparse_lp.hpp"
+#include "certify/wall_curvature.hpp"
 #include "core/interrupt.hpp"
 #include "core/random.hpp"
 
@@ -46,34 +48,52 @@ CollectiveJamming compute_collective_jamming(const Packing& packing, const std::
 
   const double bound = options.displacement_bound * packing.mean_diameter();
   result.displacement_bound = bound;
-  result.pinned = most_coordinated(member, coordination);
+  const RigidMotionGauge gauge = rigid_motion_gauge(packing, member, coordination);
+  result.pinned = gauge.pinned;
 
-  // Columns y = dx / D, d per backbone particle; the pinned particle's are fixed at zero.
+  // Columns y = dx / D, d per backbone particle; the gauge's components are held at zero: an axis by
+  // its column's bounds (the pinned particle of a periodic box), another direction by an equality row.
   SparseLp lp;
   std::vector<int> first_column(n, -1);
+  std::vector<std::array<double, 3>> held_axes(n, {0, 0, 0});
+  for (const FixedComponent& fixed : gauge.fixed)
+    for (int a = 0; a < d; ++a)
+      if (std::abs(fixed.direction[a]) == 1) held_axes[fixed.particle][a] = 1;
   for (std::uint32_t i = 0; i < n; ++i) {
     if (!member[i]) continue;
     first_column[i] = static_cast<int>(lp.objective.size());
-    const double limit = i == result.pinned ? 0.0 : 1.0;
-    for (int a = 0; a < d; ++a) lp.add_column(-limit, limit, 0);
+    for (int a = 0; a < d; ++a) {
+      const double limit = held_axes[i][a] == 1 ? 0.0 : 1.0;
+      lp.add_column(-limit, limit, 0);
+    }
   }
+  const int particle_columns = static_cast<int>(lp.objective.size());
+  for (const FixedComponent& fixed : gauge.fixed) {
+    if (std::count(fixed.direction.begin(), fixed.direction.end(), 0.0) == 2) continue;  // a (unit) axis: held above
+    const int row = lp.add_row(0, 0);
+    for (int a = 0; a < d; ++a)
+      if (fixed.direction[a] != 0) lp.add_entry(row, first_column[fixed.particle] + a, fixed.direction[a]);
+  }
+  // A wall's row has particle i's columns only (certify/backbone_pairs.hpp), a container's the
+  // curvature term that makes it conservative (certify/wall_curvature.hpp).
   for (const BackbonePair& pair : closable_pairs(packing, member, bound)) {
     const int row = lp.add_row(-std::max(pair.surface_gap, 0.0) / bound, lp_infinity);
     for (int a = 0; a < d; ++a) {
       if (pair.normal[a] == 0) continue;
       lp.add_entry(row, first_column[pair.i] + a, -pair.normal[a]);
-      lp.add_entry(row, first_column[pair.j] + a, pair.normal[a]);
+      if (!pair.is_wall()) lp.add_entry(row, first_column[pair.j] + a, pair.normal[a]);
     }
+    if (pair.curvature > 0) add_container_curvature(lp, row, pair, first_column[pair.i], packing.boundary, d, bound);
+    ++result.constrained_pairs;
   }
-  result.constrained_pairs = lp.row_lower.size();
 
   auto model = make_clp_model(lp);
   model->setOptimizationDirection(-1);  // maximise
-  const int columns = static_cast<int>(lp.objective.size());
   for (int k = 0; k < options.objectives; ++k) {
     RandomEngine engine = make_engine(options.seed, RandomStream::trial, static_cast<std::uint64_t>(k));
     boost::random::normal_distribution<double> normal;
-    for (int c = 0; c < columns; ++c) model->setObjectiveCoefficient(c, normal(engine));
+    // On the displacements only: the curvature terms' bounds t_a carry no cost.
+    for (int c = 0; c < particle_columns; ++c) model->setObjectiveCoefficient(c, normal(engine));
     // The primal simplex: dx = 0 is feasible (gaps >= 0), and only the objective changes from one
     // solve to the next, so each later solve starts from the previous optimal basis, still feasible,
     // and needs tens of pivots instead of thousands (measured, 3D N = 1000: 6758 for the first, 12-24

@@ -5,6 +5,10 @@
 // constraint of every backbone pair that such a motion could close,
 //     n_ij . (dx_j - dx_i) >= -h_ij          (h_ij the actual surface gap),
 // with one particle pinned (removing the d translations of the periodic box) and the box fixed.
+// With walls (core/boundary.hpp): a wall that the motion could close is a pair with a fixed partner,
+// -n . dx_i >= -h (the wall's rows are exact for a plane; a container's carries the conservative
+// curvature term of certify/wall_curvature.hpp, so that a motion found penetrates no wall), and the
+// boundary's free rigid motions, not the d translations, are removed (certify/rigid_motion_gauge.hpp).
 // In a jammed packing every motion is confined by the gaps, |dx| = O(h) << D; a particle that reaches
 // the bound belongs to a floppy motion and is unjammed. The linearised constraints are stricter than
 // the true ones (the tangent plane lies outside the excluded sphere), so a motion found is a real one:
@@ -47,7 +51,7 @@ struct CollectiveJamming {
                                              // NaN outside the backbone
   std::size_t unjammed_particles = 0;        // backbone particles with unjammed = 1
   std::size_t constrained_pairs = 0;         // pairs in the program
-  std::uint32_t pinned = 0;                  // the pinned particle
+  std::uint32_t pinned = 0;                  // the pinned particle (with walls: the gauge's p)
   int objectives_solved = 0;                 // objectives for which CLP reached an optimum
   int objectives = 0;
   double seconds = 0;                        // wall time: pair search, program, every solve
@@ -62,7 +66,8 @@ std::uint32_t most_coordinated(const std::vector<std::uint8_t>& member, const st
 // below 2 sqrt(d) D. The program's constraints, one per pair.
 std::vector<BackbonePair> closable_pairs(const Packing& packing, const std::vector<std::uint8_t>& member, double bound);
 
-// member[i] != 0 marks the backbone (rattlers out); the pinned particle is most_coordinated's.
+// member[i] != 0 marks the backbone (rattlers out); the components held are rigid_motion_gauge's
+// (in a periodic box: most_coordinated's particle pinned).
 CollectiveJamming compute_collective_jamming(const Packing& packing, const std::vector<std::uint8_t>& member,
                                              const std::vector<int>& coordination,
                                              const CollectiveJammingOptions& options = {});

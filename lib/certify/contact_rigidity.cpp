@@ -13,7 +13,7 @@
 namespace hardpack {
 
 ContactRigidity compute_contact_rigidity(const Packing& packing, const std::vector<BackbonePair>& contacts,
-                                         const std::vector<std::uint8_t>& member, std::uint32_t pinned,
+                                         const std::vector<std::uint8_t>& member, const RigidMotionGauge& gauge,
                                          const ContactRigidityOptions& options) {
   if (!(options.eigenvalue_tolerance > 0) || options.iterations < 1)
     throw std::invalid_argument("contact rigidity: eigenvalue_tolerance must be > 0 and iterations >= 1");
@@ -22,7 +22,7 @@ ContactRigidity compute_contact_rigidity(const Packing& packing, const std::vect
   ContactRigidity result;
   result.contacts = contacts.size();
 
-  const RigidityMatrix assembled = assemble_rigidity_matrix(d, contacts, member, pinned);
+  const RigidityMatrix assembled = assemble_rigidity_matrix(d, contacts, member, gauge);
   const Eigen::SparseMatrix<double>& rigidity = assembled.matrix;
   const Eigen::Index columns = rigidity.cols();
   result.degrees_of_freedom = static_cast<std::size_t>(columns);

@@ -13,8 +13,9 @@
 // where the randomised linear program takes minutes (N = 1e4); the program remains the test that
 // finds floppy particles.
 //
-// The kernel test: with one particle pinned (the translations removed), K = R^T R is positive definite
-// exactly when R has no other kernel. K is factorised (CHOLMOD's supernodal Cholesky) and its smallest
+// The kernel test: with one particle pinned (the translations removed; with walls, the components of
+// certify/rigid_motion_gauge.hpp that remove the boundary's free rigid motions), K = R^T R is
+// positive definite exactly when R has no other kernel. A wall's row constrains its particle alone. K is factorised (CHOLMOD's supernodal Cholesky) and its smallest
 // eigenvalue estimated by inverse iteration from a random start. The estimate is a Rayleigh quotient,
 // so it is >= lambda_min and converges from above; a floppy mode (lambda = 0 but for round-off,
 // ~1e-16 ||K||) is amplified by ~1e8 or more per iteration over the rest of the spectrum and shows
@@ -32,6 +33,7 @@
 #include <vector>
 
 #include "certify/backbone_pairs.hpp"
+#include "certify/rigid_motion_gauge.hpp"
 #include "core/packing.hpp"
 
 namespace hardpack {
@@ -48,15 +50,15 @@ struct ContactRigidity {
                                     // fewer contacts than degrees of freedom, or K could not be
                                     // factorised (singular to working precision)
   std::size_t contacts = 0;         // rows of R
-  std::size_t degrees_of_freedom = 0;  // columns of R: d per member particle, the pinned one left out
+  std::size_t degrees_of_freedom = 0;  // columns of R: d per member particle, less the gauge's components
   std::vector<double> self_stress;  // when rigid: f as above per contact, mean 1 (empty if it vanishes)
   double seconds = 0;               // wall time: assembly, factorisation, iterations
 };
 
-// member[i] != 0 marks the particles of the network (every contact's ends must be members);
-// `pinned` is a member whose displacement is held at zero.
+// member[i] != 0 marks the particles of the network (every contact's ends must be members); the
+// gauge's components (of members) are held at zero.
 ContactRigidity compute_contact_rigidity(const Packing& packing, const std::vector<BackbonePair>& contacts,
-                                         const std::vector<std::uint8_t>& member, std::uint32_t pinned,
+                                         const std::vector<std::uint8_t>& member, const RigidMotionGauge& gauge,
                                          const ContactRigidityOptions& options = {});
 
 }  // namespace hardpack

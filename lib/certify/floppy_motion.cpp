@@ -11,7 +11,9 @@
 #include <boost/random/normal_distribution.hpp>
 
 #include "certify/rigidity_matrix.hpp"
+#include "certify/rigid_motion_gauge.hpp"
 #include "certify/sparse_lp.hpp"
+#include "certify/wall_curvature.hpp"
 #include "core/interrupt.hpp"
 #include "core/random.hpp"
 
@@ -42,10 +44,11 @@ FloppyMotions find_floppy_motions(const Packing& packing, const std::vector<std:
 
   const double bound = collective.displacement_bound * packing.mean_diameter();
   found.displacement_bound = bound;
-  found.pinned = most_coordinated(member, coordination);
+  const RigidMotionGauge gauge = rigid_motion_gauge(packing, member, coordination);
+  found.pinned = gauge.pinned;
   const std::vector<BackbonePair> pairs = closable_pairs(packing, member, bound);
   found.constrained_pairs = pairs.size();
-  const RigidityMatrix r = assemble_rigidity_matrix(d, pairs, member, found.pinned);
+  const RigidityMatrix r = assemble_rigidity_matrix(d, pairs, member, gauge);
   const Eigen::Index columns = r.matrix.cols();
   if (columns == 0) return finish();  // one backbone particle: it is the pinned one
   Eigen::SparseMatrix<double> identity(columns, columns);
@@ -75,18 +78,26 @@ FloppyMotions find_floppy_motions(const Packing& packing, const std::vector<std:
     if (!(largest > 0)) continue;
     const Eigen::VectorXd dx = x.col(m) * (bound / largest);
     // The program's constraints n . (dx_j - dx_i) >= -max(h, 0) without the gaps' slack, to its
-    // tolerance (in units of D): closing no pair, the motion owes nothing to the gaps.
-    if (r.matrix.rows() > 0 && (r.matrix * dx).minCoeff() < -lp_tolerance * bound) continue;
+    // tolerance (in units of D): closing no pair, the motion owes nothing to the gaps. A container
+    // contact also closes by its curvature's second-order term, which a motion must not need either.
+    if (r.matrix.rows() > 0) {
+      Eigen::VectorXd opening = r.matrix * dx;
+      for (std::size_t c = 0; c < pairs.size(); ++c)
+        if (pairs[c].curvature > 0)
+          opening[static_cast<Eigen::Index>(c)] -=
+              container_second_order_closing(pairs[c], r.displacement(dx, pairs[c].i, d), packing.boundary, d);
+      if (opening.minCoeff() < -lp_tolerance * bound) continue;
+    }
     ++found.objectives_solved;
     std::vector<double>& motion = result.motions.emplace_back(n * static_cast<std::size_t>(d), 0.0);
     for (std::uint32_t i = 0; i < n; ++i) {
       if (!member[i]) continue;
       double moved = 0;
-      if (r.first_column[i] >= 0)
-        for (int a = 0; a < d; ++a) {
-          motion[i * static_cast<std::size_t>(d) + static_cast<std::size_t>(a)] = dx[r.first_column[i] + a];
-          moved = std::max(moved, std::abs(dx[r.first_column[i] + a]) / bound);
-        }
+      const std::array<double, 3> displacement = r.displacement(dx, i, d);
+      for (int a = 0; a < d; ++a) {
+        motion[i * static_cast<std::size_t>(d) + static_cast<std::size_t>(a)] = displacement[a];
+        moved = std::max(moved, std::abs(displacement[a]) / bound);
+      }
       double& kept = found.largest_displacement[i];
       kept = std::isnan(kept) ? moved : std::max(kept, moved);
       if (moved > options.moved_fraction) found.unjammed[i] = 1;

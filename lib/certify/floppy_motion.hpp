@@ -3,7 +3,8 @@
 // collective-jamming program takes minutes (a hypostatic N = 1e4 backbone: > 10 min).
 //
 // R is the rigidity matrix of the program's own pairs (every backbone pair a motion within the bound
-// D could close; collective_jamming.hpp), one particle pinned. A floppy motion dx (R dx = 0) keeps
+// D could close, walls included; collective_jamming.hpp), one particle pinned (with walls: the
+// components of certify/rigid_motion_gauge.hpp held). A floppy motion dx (R dx = 0) keeps
 // every pair length to first order and opens them to second order (|x_ij + dx_ij|^2 = |x_ij|^2 +
 // |dx_ij|^2 when n . dx_ij = 0): it moves particles without closing a pair, however narrow the gaps,
 // and its particles are not held by their cages but free to the bound. It is a feasible point of the
@@ -18,7 +19,9 @@
 // lambda = 1e-9 is left at 1e-12 of its share.
 //
 // Nothing here is trusted: each motion, scaled to |dx|_inf = D, must close no pair by more than the
-// program's feasibility tolerance (1e-9 D; sparse_lp.hpp), gaps not counted, or it is dropped. A
+// program's feasibility tolerance (1e-9 D; sparse_lp.hpp), gaps not counted, or it is dropped; a
+// container contact's closing includes its second-order term curvature |drho|^2 / 2
+// (certify/wall_curvature.hpp), since a motion along a concave wall presses into it. A
 // rigid network yields no motion that passes: what is left of a rigid mode u closes some pair by
 // ~sqrt(lambda) |u|, far above the tolerance for lambda >= 1e-10 (the rigidity threshold).
 // A particle is moved when a kept motion displaces it by more than moved_fraction (1e-3) of D. This

@@ -33,7 +33,7 @@ std::pair<double, double> net_force_residuals(const std::vector<BackbonePair>& c
     const BackbonePair& pair = contacts[c];
     for (int a = 0; a < d; ++a) {
       net(a, pair.i) -= forces[c] * pair.normal[a];
-      net(a, pair.j) += forces[c] * pair.normal[a];
+      if (!pair.is_wall()) net(a, pair.j) += forces[c] * pair.normal[a];
     }
   }
   return {net.cwiseAbs().sum(), net.colwise().norm().maxCoeff()};
@@ -56,11 +56,11 @@ std::pair<bool, std::vector<double>> solve_force_program(const Packing& packing,
   const int normalisation = lp.add_row(count, count);
   for (const BackbonePair& c : contacts) {
     const int column = lp.add_column(0, lp_infinity, 0);
-    // A repulsive force f pushes j along +n and i along -n.
+    // A repulsive force f pushes j along +n and i along -n; a wall needs no balance.
     for (int a = 0; a < d; ++a) {
       if (c.normal[a] == 0) continue;
       lp.add_entry(first_row[c.i] + a, column, -c.normal[a]);
-      lp.add_entry(first_row[c.j] + a, column, c.normal[a]);
+      if (!c.is_wall()) lp.add_entry(first_row[c.j] + a, column, c.normal[a]);
     }
     lp.add_entry(normalisation, column, 1);
   }
@@ -135,9 +135,23 @@ std::vector<ContactForceVector> contact_force_vectors(const Packing& packing, co
   if (!balance.solved) return vectors;
   for (std::size_t c = 0; c < balance.contacts.size(); ++c) {
     const BackbonePair& pair = balance.contacts[c];
+    if (pair.is_wall()) continue;
     const double distance = packing.radii[pair.i] + packing.radii[pair.j] + pair.surface_gap;
     ContactForceVector vector{pair.i, pair.j, {0, 0, 0}, balance.forces[c]};
     for (int a = 0; a < packing.dimension; ++a) vector.branch[a] = pair.normal[a] * distance;
+    vectors.push_back(vector);
+  }
+  return vectors;
+}
+
+std::vector<WallForceVector> wall_force_vectors(const Packing& packing, const ForceBalance& balance) {
+  std::vector<WallForceVector> vectors;
+  if (!balance.solved) return vectors;
+  for (std::size_t c = 0; c < balance.contacts.size(); ++c) {
+    const BackbonePair& pair = balance.contacts[c];
+    if (!pair.is_wall()) continue;
+    WallForceVector vector{pair.i, pair.wall, {0, 0, 0}, balance.forces[c]};
+    for (int a = 0; a < packing.dimension; ++a) vector.lever[a] = pair.normal[a] * packing.radii[pair.i];
     vectors.push_back(vector);
   }
   return vectors;

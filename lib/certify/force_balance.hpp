@@ -10,6 +10,9 @@
 //   minimise sum (r+ + r-)  subject to  sum_c f_c n_c(i) + r+_i - r-_i = 0 (each particle, each axis),
 //                                       mean f = 1.
 // The normalisation keeps the zero solution out and fixes the force unit to the mean force.
+// With walls (certify/backbone_pairs.hpp): a wall contact's force f_c >= 0 enters its particle's
+// balance only, pushing it along the wall's inward normal; walls are fixed and need no balance. Its
+// force counts in the mean like a pair's.
 // A candidate set of forces (the certificate's self-stress from the rigidity factorisation, seconds
 // at N = 1e4 where the program takes many minutes) is taken instead when it is non-negative and
 // balances, both to the solver's tolerance (forces within it of zero are set to zero): it is then an
@@ -52,8 +55,12 @@ ForceBalance compute_force_balance(const Packing& packing, const std::vector<std
                                    std::vector<BackbonePair> contacts, const ForceBalanceOptions& options = {},
                                    const std::vector<double>& candidate = {});
 
-// The balance's contacts with their forces, for the force network: the branch vector of a contact
-// is its normal times the centre distance r_i + r_j + surface gap. Empty when not solved.
+// The balance's pair contacts with their forces, for the force network: the branch vector of a
+// contact is its normal times the centre distance r_i + r_j + surface gap. Walls are left out (the
+// force network is of particles; their forces are wall_forces'). Empty when not solved.
 std::vector<ContactForceVector> contact_force_vectors(const Packing& packing, const ForceBalance& balance);
+
+// The balance's wall contacts with their forces. Empty when not solved.
+std::vector<WallForceVector> wall_force_vectors(const Packing& packing, const ForceBalance& balance);
 
 }  // namespace hardpack

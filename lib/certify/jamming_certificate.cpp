@@ -4,11 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "analysis/pair_search.hpp"
+#include "certify/rigid_motion_gauge.hpp"
 #include "certify/sparse_lp.hpp"
 #include "core/cpu_time.hpp"
 #include "core/interrupt.hpp"
@@ -95,6 +98,41 @@ void add_floppy_particles(CollectiveJamming& program, const CollectiveJamming& f
 
 namespace {
 
+double wall_area(const Packing& packing, int wall) {
+  const Boundary& boundary = packing.boundary;
+  const int d = packing.dimension;
+  if (wall == container_wall) {
+    const double r = boundary.container->radius;
+    if (d == 2) return 2 * std::numbers::pi * r;
+    if (boundary.container->shape == Container::Shape::sphere) return 4 * std::numbers::pi * r * r;
+    return 2 * std::numbers::pi * r * packing.box[boundary.container->axis];
+  }
+  if (boundary.container) return std::numbers::pi * boundary.container->radius * boundary.container->radius;
+  double area = 1;
+  for (int a = 0; a < d; ++a)
+    if (a != wall / 2) area *= packing.box[a];
+  return area;
+}
+
+std::vector<WallLoad> wall_loads(const Packing& packing, const ForceBalance& balance) {
+  std::map<int, WallLoad> loads;
+  for (std::size_t c = 0; c < balance.forces.size(); ++c) {
+    const BackbonePair& contact = balance.contacts[c];
+    if (!contact.is_wall()) continue;
+    WallLoad& load = loads[contact.wall];
+    load.wall = contact.wall;
+    ++load.contacts;
+    load.total_force += balance.forces[c];
+  }
+  std::vector<WallLoad> result;
+  for (auto& [wall, load] : loads) {
+    load.area = wall_area(packing, wall);
+    load.pressure = load.total_force / load.area;
+    result.push_back(load);
+  }
+  return result;
+}
+
 // Hard particles do not overlap: a pair deeper than the contact tolerance makes the packing soft (or
 // broken), and the certificate, which takes contacts as closed constraints, does not apply.
 void require_no_deep_overlaps(const ContactNetwork& network) {
@@ -119,7 +157,8 @@ void require_no_deep_overlaps(const ContactNetwork& network) {
 }  // namespace
 
 JammingCertificate certify_jamming(const Packing& packing, const JammingCertificateOptions& options) {
-  check_periodic_packing(packing, "jamming certificate");  // walls are not yet constraints of its programs
+  check_packing_arrays(packing, "jamming certificate");
+  check_boundary(packing.boundary, packing.box);
   // The proof reads these too, so they are checked here, not only by the program that uses them.
   if (!(options.collective.displacement_bound > 0) ||
       !(options.collective.unjammed_fraction > 0 && options.collective.unjammed_fraction < 1) ||
@@ -141,11 +180,11 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   std::vector<std::uint8_t> backbone(packing.size());
   for (std::size_t i = 0; i < packing.size(); ++i) backbone[i] = !c.network.rattler[i];
   const bool any_backbone = c.network.backbone_particles > 0;
-  const std::uint32_t pinned = most_coordinated(backbone, c.network.coordination);
+  const RigidMotionGauge gauge = rigid_motion_gauge(packing, backbone, c.network.coordination);
   // Linear algebra first: the rigidity of the backbone's contact network and its self-stress.
   std::vector<BackbonePair> contacts = backbone_pairs(packing, backbone, options.contact_tolerance);
   if (options.linear_algebra_first && any_backbone)
-    c.rigidity = compute_contact_rigidity(packing, contacts, backbone, pinned, options.rigidity);
+    c.rigidity = compute_contact_rigidity(packing, contacts, backbone, gauge, options.rigidity);
   poll();
   // A floppy network: floppy motions may show it not jammed without a program.
   if (options.linear_algebra_first && any_backbone && !c.rigidity.rigid)
@@ -171,7 +210,7 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
       least_load = std::min(least_load, f.forces[k]);
     }
   if (c.rigidity.rigid && c.forces_balanced && !loaded.empty() && loaded.size() < f.contacts.size()) {
-    c.rigidity = compute_contact_rigidity(packing, loaded, backbone, pinned, options.rigidity);
+    c.rigidity = compute_contact_rigidity(packing, loaded, backbone, gauge, options.rigidity);
     c.rigidity_of_loaded_contacts = true;
     poll();
   }
@@ -194,7 +233,7 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
     c.collective_method = "rigidity";
     c.collective.unjammed.assign(packing.size(), 0);
     c.collective.largest_displacement.assign(packing.size(), std::numeric_limits<double>::quiet_NaN());
-    c.collective.pinned = pinned;
+    c.collective.pinned = gauge.pinned;
     c.collective.displacement_bound = options.collective.displacement_bound * packing.mean_diameter();
   } else if (options.linear_programs || !any_backbone) {
     c.collective_method = "linear_program";
@@ -203,6 +242,7 @@ JammingCertificate certify_jamming(const Packing& packing, const JammingCertific
   } else {
     c.collective_method = "none";
   }
+  if (c.forces_balanced) c.wall_loads = wall_loads(packing, c.force_balance);
   decide(c);
   c.total_seconds = seconds_since(start);
   return c;
@@ -214,6 +254,10 @@ nlohmann::json certificate_to_json(const JammingCertificate& c) {
   nlohmann::json unjammed = nlohmann::json::array();
   for (std::size_t i = 0; i < m.unjammed.size(); ++i)
     if (m.unjammed[i]) unjammed.push_back({{"particle", i}, {"displacement", m.largest_displacement[i]}});
+  nlohmann::json walls = nlohmann::json::array();
+  for (const WallLoad& load : c.wall_loads)
+    walls.push_back({{"wall", wall_name(load.wall)}, {"contacts", load.contacts}, {"total_force", load.total_force},
+                     {"area", load.area}, {"pressure", load.pressure}});
   return {
       {"verdict", c.verdict_text},
       {"reason", c.reason},
@@ -223,6 +267,7 @@ nlohmann::json certificate_to_json(const JammingCertificate& c) {
         {"rattlers", c.network.rattlers},
         {"backbone_particles", c.network.backbone_particles},
         {"backbone_contacts", c.network.backbone_contacts},
+        {"backbone_wall_contacts", c.network.backbone_wall_contacts},
         {"isostatic_contacts", c.network.isostatic_contacts},
         {"unjammed_particles", m.unjammed_particles}}},
       {"force_balance",
@@ -231,7 +276,8 @@ nlohmann::json certificate_to_json(const JammingCertificate& c) {
         {"residual_per_contact", finite_or_null(f.residual_per_contact)},
         {"largest_particle_residual", finite_or_null(f.largest_particle_residual)},
         {"zero_force_contacts", f.zero_force_contacts},
-        {"force_distribution", {{"bin_width", f.bin_width}, {"density", f.force_density}}}}},
+        {"force_distribution", {{"bin_width", f.bin_width}, {"density", f.force_density}}},
+        {"wall_loads", walls}}},
       {"rigidity",
        {{"tried", c.options.linear_algebra_first && c.network.backbone_particles > 0},
         {"rigid", c.rigidity.rigid},
@@ -284,7 +330,9 @@ std::string forces_csv(const JammingCertificate& c) {
   out << "i,j,relative_gap,force\n";
   const ForceBalance& f = c.force_balance;
   for (std::size_t k = 0; k < f.contacts.size(); ++k)  // NaN forces where the program was not run
-    out << f.contacts[k].i << ',' << f.contacts[k].j << ',' << f.contacts[k].relative_gap << ','
+    out << f.contacts[k].i << ','
+        << (f.contacts[k].is_wall() ? wall_name(f.contacts[k].wall) : std::to_string(f.contacts[k].j)) << ','
+        << f.contacts[k].relative_gap << ','
         << (k < f.forces.size() ? f.forces[k] : std::numeric_limits<double>::quiet_NaN()) << '\n';
   return out.str();
 }

@@ -70,6 +70,17 @@ struct JammingCertificateOptions {
 
 enum class JammingVerdict { jammed, jammed_except, not_jammed, undecided };
 
+// The load the balanced forces put on one wall (packings with walls): its backbone contacts, the sum
+// of their forces (in mean forces: the total normal force, every wall force being normal), the wall's
+// area (length in 2D: a plane's, the product of the other box lengths, or pi R^2 for a cylinder's
+// floor and lid; the container's side, 2 pi R L_axis for a cylinder, 4 pi R^2 for a sphere, 2 pi R
+// for a disk) and the mean wall pressure, their ratio.
+struct WallLoad {
+  int wall = 0;
+  std::size_t contacts = 0;
+  double total_force = 0, area = 0, pressure = 0;
+};
+
 struct JammingCertificate {
   JammingVerdict verdict = JammingVerdict::not_jammed;
   std::string verdict_text;  // "jammed", "jammed except K particles", "not jammed", "undecided"
@@ -88,6 +99,7 @@ struct JammingCertificate {
   double gap_motion = std::numeric_limits<double>::quiet_NaN();  // (h_max / D) / sqrt(lambda_min), when rigid
   FloppyMotions floppy;              // when the network is not rigid (else not run: objectives = 0)
   CollectiveJamming collective;      // what decided: the program, the floppy motions, or nothing (rigidity)
+  std::vector<WallLoad> wall_loads;  // per wall with a backbone contact, in wall id order, when the forces balance
   double network_seconds = 0, total_seconds = 0;
 };
 
@@ -97,11 +109,13 @@ struct JammingCertificate {
 // below -|contact_tolerance|): the certificate is for hard particles, and says why it does not apply.
 JammingCertificate certify_jamming(const Packing& packing, const JammingCertificateOptions& options = {});
 
-// The certificate as a JSON object: verdict, counts, tolerances, timings, the unjammed particles and
-// P(f / <f>). Per-contact forces are left to forces_csv (they are as many as the contacts).
+// The certificate as a JSON object: verdict, counts, tolerances, timings, the unjammed particles,
+// P(f / <f>) and, with walls, the wall loads. Per-contact forces are left to forces_csv (they are as
+// many as the contacts).
 nlohmann::json certificate_to_json(const JammingCertificate& certificate);
 
-// "i,j,gap,force" per backbone contact, forces in units of the mean force.
+// "i,j,gap,force" per backbone contact, forces in units of the mean force; a wall contact's j is the
+// wall's name (core/boundary.hpp: x_low, ..., container).
 std::string forces_csv(const JammingCertificate& certificate);
 
 }  // namespace hardpack

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 #include "analysis/pair_search.hpp"
 #include "certify/backbone_pairs.hpp"
 #include "certify/sparse_lp.hpp"
+#include "certify/wall_curvature.hpp"
 #include "core/cpu_time.hpp"
 #include "core/interrupt.hpp"
 
@@ -28,29 +30,39 @@ struct Step {
   double largest_fraction = 0;       // max |dx_i,a| / D
   std::size_t pairs = 0;
   double radius_factor = 1;          // 1 + eps, lowered to the closest constrained pair after the move
+  // The largest bound at which the container's curvature term is negligible, (curvature / 2) D^2 <=
+  // growth tolerance x r_i on every container row (infinite without one).
+  double resolving_step = std::numeric_limits<double>::infinity();
   long iterations = 0;               // of the simplex
   double solver_seconds = 0;         // CPU seconds of the simplex
 };
 
+using RowKey = std::tuple<std::uint32_t, std::uint32_t, int>;
+
 // The optimal basis of the previous program, to start the next one from: the programs of successive
 // steps differ by small changes of the normals and gaps, so the old basis is nearly optimal.
 struct Basis {
-  std::vector<ClpSimplex::Status> columns;
-  std::map<std::tuple<std::uint32_t, std::uint32_t, int>, ClpSimplex::Status> rows;  // by (i, j, image rank)
+  std::vector<ClpSimplex::Status> columns;   // the displacements' and the growth's
+  std::map<RowKey, ClpSimplex::Status> rows;  // by row_keys'
+  std::map<RowKey, ClpSimplex::Status> curvature_columns;  // by (i, 0, axis)
 };
 
-// Pairs keyed by (i, j, rank among the images of the same pair, nearest first).
-std::vector<std::tuple<std::uint32_t, std::uint32_t, int>> pair_keys(const std::vector<BackbonePair>& pairs) {
-  std::vector<std::tuple<std::uint32_t, std::uint32_t, int>> keys(pairs.size());
+// The j of the curvature rows' keys (certify/wall_curvature.hpp), below wall_partner: no particle.
+constexpr std::uint32_t curvature_rows = wall_partner - 1;
+
+// Pairs keyed by (i, j, rank among the images of the same pair, nearest first); walls by (i,
+// wall_partner, wall id).
+std::vector<RowKey> pair_keys(const std::vector<BackbonePair>& pairs) {
+  std::vector<RowKey> keys(pairs.size());
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const bool same = k > 0 && pairs[k].i == pairs[k - 1].i && pairs[k].j == pairs[k - 1].j;
-    keys[k] = {pairs[k].i, pairs[k].j, same ? std::get<2>(keys[k - 1]) + 1 : 0};
+    keys[k] = {pairs[k].i, pairs[k].j, pairs[k].is_wall() ? pairs[k].wall : same ? std::get<2>(keys[k - 1]) + 1 : 0};
   }
   return keys;
 }
 
 // One program at step bound D around the current packing; none when an interrupt stopped the solver.
-std::optional<Step> solve_step(const Packing& packing, double bound, Basis& basis) {
+std::optional<Step> solve_step(const Packing& packing, double bound, double growth_tolerance, Basis& basis) {
   const std::size_t n = packing.size();
   const int d = packing.dimension;
   const double mean_diameter = packing.mean_diameter();
@@ -68,25 +80,46 @@ std::optional<Step> solve_step(const Packing& packing, double bound, Basis& basi
   for (std::size_t c = 0; c < n * static_cast<std::size_t>(d); ++c) lp.add_column(-1, 1, 0);
   const int growth_column = lp.add_column(0, largest_e, 1);
   const std::vector<BackbonePair> pairs = backbone_pairs(packing, std::vector<std::uint8_t>(n, 1), could_constrain);
-  for (const BackbonePair& pair : pairs) {
+  const std::vector<RowKey> pair_rows = pair_keys(pairs);
+  std::vector<RowKey> keys, curvature_keys;  // per row; per curvature column
+  std::vector<int> row_pair;                 // per row: its pair, -1 for a curvature row
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const BackbonePair& pair = pairs[k];
     // n . (y_j - y_i) - (sigma_ij / mean diameter) e >= -h_ij / D; an overlap from round-off counts as
-    // touching, so the zero step stays feasible.
+    // touching, so the zero step stays feasible. A wall (y_j = 0, sigma = r_i): -n . y_i - (r_i /
+    // mean diameter) e >= -h / D, a container's with its curvature term.
     const int row = lp.add_row(-std::max(pair.surface_gap, 0.0) / bound, lp_infinity);
+    keys.push_back(pair_rows[k]);
+    row_pair.push_back(static_cast<int>(k));
     for (int a = 0; a < d; ++a) {
       if (pair.normal[a] == 0) continue;
       lp.add_entry(row, static_cast<int>(pair.i) * d + a, -pair.normal[a]);
-      lp.add_entry(row, static_cast<int>(pair.j) * d + a, pair.normal[a]);
+      if (!pair.is_wall()) lp.add_entry(row, static_cast<int>(pair.j) * d + a, pair.normal[a]);
     }
-    lp.add_entry(row, growth_column, -(packing.radii[pair.i] + packing.radii[pair.j]) / mean_diameter);
+    lp.add_entry(row, growth_column, -pair.contact_distance(packing.radii) / mean_diameter);
+    if (pair.curvature > 0) {
+      const std::size_t first_row = lp.row_lower.size(), first_column = lp.objective.size();
+      add_container_curvature(lp, row, pair, static_cast<int>(pair.i) * d, packing.boundary, d, bound);
+      for (std::size_t r = first_row; r < lp.row_lower.size(); ++r) {
+        keys.emplace_back(pair.i, curvature_rows, static_cast<int>(r - first_row));
+        row_pair.push_back(-1);
+      }
+      for (std::size_t c = first_column; c < lp.objective.size(); ++c)
+        curvature_keys.emplace_back(pair.i, 0, static_cast<int>(c - first_column));
+    }
   }
 
   auto model = make_clp_model(lp);
   model->setOptimizationDirection(-1);  // maximise e
-  const auto keys = pair_keys(pairs);
-  const int columns = static_cast<int>(lp.objective.size());
+  const int columns = growth_column + 1;
   const double solve_start = thread_cpu_seconds();
   if (!basis.columns.empty()) {
     for (int c = 0; c < columns; ++c) model->setColumnStatus(c, basis.columns[c]);
+    for (std::size_t k = 0; k < curvature_keys.size(); ++k) {
+      const auto found = basis.curvature_columns.find(curvature_keys[k]);
+      model->setColumnStatus(columns + static_cast<int>(k),
+                             found == basis.curvature_columns.end() ? ClpSimplex::basic : found->second);
+    }
     for (std::size_t k = 0; k < keys.size(); ++k) {
       const auto found = basis.rows.find(keys[k]);
       model->setRowStatus(static_cast<int>(k), found == basis.rows.end() ? ClpSimplex::basic : found->second);
@@ -99,17 +132,20 @@ std::optional<Step> solve_step(const Packing& packing, double bound, Basis& basi
     // LS at p = 1e12: 1849 iterations and 1.6 s instead of 6277 and 3.7 s). The statuses need not
     // form a basis (fewer tight rows than columns, dependent ones): CLP makes one of them before its
     // first factorisation.
-    for (int c = 0; c < columns; ++c) model->setColumnStatus(c, ClpSimplex::basic);
-    for (std::size_t k = 0; k < pairs.size(); ++k)
-      model->setRowStatus(static_cast<int>(k), pairs[k].relative_gap < sequential_lp_contact_tolerance
-                                                   ? ClpSimplex::atLowerBound
-                                                   : ClpSimplex::basic);
+    for (int c = 0; c < static_cast<int>(lp.objective.size()); ++c) model->setColumnStatus(c, ClpSimplex::basic);
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      const bool touching = row_pair[k] >= 0 && pairs[row_pair[k]].relative_gap < sequential_lp_contact_tolerance;
+      model->setRowStatus(static_cast<int>(k), touching ? ClpSimplex::atLowerBound : ClpSimplex::basic);
+    }
     model->primal();
   }
   const double solver_seconds = thread_cpu_seconds() - solve_start;
   if (interrupt_requested()) return std::nullopt;
   basis.columns.resize(columns);
   for (int c = 0; c < columns; ++c) basis.columns[c] = model->getColumnStatus(c);
+  basis.curvature_columns.clear();
+  for (std::size_t k = 0; k < curvature_keys.size(); ++k)
+    basis.curvature_columns[curvature_keys[k]] = model->getColumnStatus(columns + static_cast<int>(k));
   basis.rows.clear();
   for (std::size_t k = 0; k < keys.size(); ++k) basis.rows[keys[k]] = model->getRowStatus(static_cast<int>(k));
   if (!model->isProvenOptimal()) throw std::runtime_error("sequential LP jamming: the solver found no optimum");
@@ -117,6 +153,10 @@ std::optional<Step> solve_step(const Packing& packing, double bound, Basis& basi
 
   Step step;
   step.pairs = pairs.size();
+  for (const BackbonePair& pair : pairs)
+    if (pair.curvature > 0)
+      step.resolving_step =
+          std::min(step.resolving_step, std::sqrt(2 * growth_tolerance * packing.radii[pair.i] / pair.curvature));
   step.iterations = model->numberIterations();
   step.solver_seconds = solver_seconds;
   step.growth = std::max(0.0, y[growth_column]) * bound / mean_diameter;
@@ -126,9 +166,18 @@ std::optional<Step> solve_step(const Packing& packing, double bound, Basis& basi
     step.largest_fraction = std::max(step.largest_fraction, std::abs(y[c]));
   }
   // The tangent planes guarantee the growth up to the solver's tolerance; the true distances after the
-  // move decide the exact factor, so that no pair ends closer than touching.
+  // move decide the exact factor, so that no pair ends closer than touching, and no particle closer to
+  // a wall than its radius (the true clearance, Boundary::clearance, of every particle).
   step.radius_factor = 1 + step.growth;
+  if (!packing.boundary.fully_periodic(d)) {
+    for (std::size_t i = 0; i < n; ++i) {
+      std::array<double, 3> moved{0, 0, 0};
+      for (int a = 0; a < d; ++a) moved[a] = packing.position(i)[a] + step.displacement[i * d + a];
+      step.radius_factor = std::min(step.radius_factor, packing.boundary.clearance(packing.box, moved.data()) / packing.radii[i]);
+    }
+  }
   for (const BackbonePair& pair : pairs) {
+    if (pair.is_wall()) continue;
     double squared = 0;
     for (int a = 0; a < d; ++a) {
       const double s = pair.normal[a] * (pair.surface_gap + packing.radii[pair.i] + packing.radii[pair.j]) +
@@ -156,7 +205,8 @@ void apply_step(Packing& packing, const Step& step) {
 SequentialLpJamming jam_by_sequential_lp(const Packing& start, const SequentialLpJammingOptions& options) {
   if (!(options.initial_step > 0) || !(options.growth_tolerance > 0) || options.max_programs < 1)
     throw std::invalid_argument("sequential LP jamming: initial_step and growth_tolerance must be > 0, max_programs >= 1");
-  check_periodic_packing(start, "sequential LP jamming");
+  check_packing_arrays(start, "sequential LP jamming");
+  check_boundary(start.boundary, start.box);
   const auto begin = std::chrono::steady_clock::now();
   SequentialLpJamming result;
   result.packing = start;
@@ -166,7 +216,7 @@ SequentialLpJamming jam_by_sequential_lp(const Packing& start, const SequentialL
   double factor = 1;
   Basis basis;
   while (result.programs < options.max_programs) {
-    const std::optional<Step> solved = interrupt_requested() ? std::nullopt : solve_step(packing, bound, basis);
+    const std::optional<Step> solved = interrupt_requested() ? std::nullopt : solve_step(packing, bound, options.growth_tolerance, basis);
     if (!solved) {
       result.interrupted = true;
       break;
@@ -188,11 +238,16 @@ SequentialLpJamming jam_by_sequential_lp(const Packing& start, const SequentialL
       factor *= step.radius_factor;
     }
     result.total_growth = factor - 1;
-    result.converged = step.growth < options.growth_tolerance;
+    // A container's conservative term costs a slide along it (curvature / 2) D |drho|: the growth may
+    // vanish only because D is too wide, so the finish ends once it vanishes at a bound that makes
+    // that cost negligible.
+    const bool resolved = bound <= step.resolving_step;
+    result.converged = step.growth < options.growth_tolerance && resolved;
     if (options.after_program) options.after_program(result);
     if (result.converged) break;
     // A step inside its bound, or one the round-off undid, asks for a smaller bound.
-    if (step.radius_factor <= 1 || step.largest_fraction < 0.5) bound = std::max(bound / 2, smallest_step * mean_diameter);
+    if (step.radius_factor <= 1 || step.largest_fraction < 0.5 || step.growth < options.growth_tolerance)
+      bound = std::max(bound / 2, smallest_step * mean_diameter);
   }
   result.total_growth = factor - 1;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();

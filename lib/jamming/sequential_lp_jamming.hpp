@@ -9,6 +9,21 @@
 // first-order motion of the fixed box makes room to grow: the packing is jammed, with its contacts
 // closed to round-off, and the optimal duals of the last program are the contact forces.
 //
+// With walls (core/boundary.hpp), every wall a particle could reach is a constraint too, the wall
+// fixed (certify/backbone_pairs.hpp): a plane along axis a, x_ia + dx_ia >= (1 + eps) r_i at 0 and
+// x_ia + dx_ia <= L_a - (1 + eps) r_i at L_a, exact (linear); the container, |rho_i + drho_i| <= R -
+// (1 + eps) r_i with rho_i the offset from its axis or centre, linearised conservatively:
+//   rhohat . drho + (D / (2 rho)) sum_a |drho_a| <= R - rho - (1 + eps) r_i
+// (the tangent plane alone lies outside the concave wall; certify/wall_curvature.hpp derives the
+// bound). So every step is overlap-free and penetration-free as the program states it; the radius
+// factor of a step is then the smallest of 1 + eps and the true ratios after the move (centre
+// distance / (r_i + r_j) of each constrained pair, Boundary::clearance / r_i of every particle), which
+// round-off alone can lower. The curvature term costs a slide along the container (curvature / 2) D
+// |drho|, which can stop the growth only because D is wide: with container rows, the finish
+// converges once the growth vanishes at D <= sqrt(2 growth_tolerance r_i / curvature) on every
+// container row, where that cost is below the growth tolerance, and a program whose growth vanishes
+// at a wider D halves it. A periodic box has no wall rows: its programs are those above.
+//
 // Why: growth at a finite rate leaves floppy parts of the network open at any stop pressure (a
 // backbone short of the isostatic count), while the program closes exactly the contacts a jammed
 // packing needs, in a few tens of programs, from any state whose contact network is nearly formed

@@ -27,9 +27,9 @@ PackingForces packing_forces(const Packing& packing, const nlohmann::json& docum
                              const CertificateRequest& certificate) {
   const ForceSource source = force_source(packing, document, gap_tolerance);
   if (source == ForceSource::contact_forces)
-    return {contact_force_vectors_from_json(document.at("contact_forces"), packing), source};
+    return {contact_force_vectors_from_json(document.at("contact_forces"), packing), source, {}};
   if (source == ForceSource::overlaps) {
-    PackingForces pairs{{}, source};
+    PackingForces pairs{{}, source, {}};
     for (const Overlap& o : find_overlaps(packing, gap_tolerance)) pairs.contacts.push_back(minimum_image_contact(packing, o.i, o.j, 1));
     return pairs;
   }
@@ -39,7 +39,7 @@ PackingForces packing_forces(const Packing& packing, const nlohmann::json& docum
   if (!c.forces_balanced)
     throw ForcesUnavailable("no contact_forces in the file, and the certificate's forces do not balance (verdict " + c.verdict_text +
                             (c.reason.empty() ? "" : ": " + c.reason) + ")");
-  return {contact_force_vectors(packing, c.force_balance), source};
+  return {contact_force_vectors(packing, c.force_balance), source, wall_force_vectors(packing, c.force_balance)};
 }
 
 PackingForceNetwork packing_force_network(const Packing& packing, const nlohmann::json& document, double gap_tolerance,
@@ -47,7 +47,7 @@ PackingForceNetwork packing_force_network(const Packing& packing, const nlohmann
   PackingForceNetwork r{packing_forces(packing, document, gap_tolerance, certificate), {}, {}};
   const int d = packing.dimension;
   ForceNetworkAnalysis analysis(options);
-  r.network = analysis.compute(packing, r.forces.contacts);
+  r.network = analysis.compute(packing, r.forces.contacts, r.forces.walls);
   ForceNetwork& network = r.network;
   if (network.force_bearing_contacts == 0) throw ForcesUnavailable("no contact carries a force");
   r.stress_unit = "the file's force unit per length^" + std::to_string(d - 1);
@@ -60,6 +60,11 @@ PackingForceNetwork packing_force_network(const Packing& packing, const nlohmann
     return r;
   }
   if (r.forces.source != ForceSource::certificate) return r;
+  if (!packing.boundary.fully_periodic(d)) {
+    r.stress_unit = "the certificate's mean force per length^" + std::to_string(d - 1) +
+                    ", averaged over the container volume, wall contacts included";
+    return r;
+  }
   const auto pressure = recorded_reduced_pressure(document);
   if (!pressure || *pressure <= 1) {
     r.stress_unit = "the certificate's mean force per length^" + std::to_string(d - 1) + " (no metrics.reduced_pressure to scale to)";

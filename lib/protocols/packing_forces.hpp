@@ -47,6 +47,7 @@ class ForcesUnavailable : public std::runtime_error {
 struct PackingForces {
   std::vector<ContactForceVector> contacts;
   ForceSource source;
+  std::vector<WallForceVector> walls;  // certificate source, packings with walls: its wall contacts
 };
 
 // The forces of the rule's source. Throws ForcesUnavailable (certificate source: none, or its forces
@@ -60,7 +61,12 @@ PackingForces packing_forces(const Packing& packing, const nlohmann::json& docum
 //                   and the deviator's norm multiplied by (p - 1) / pressure, so that tr(sigma) / d =
 //                   p - 1 in units of N k T / V. Hard-sphere forces are the time-averaged collision
 //                   impulses, and the collision virial gives PV/(NkT) - 1 = V tr(sigma) / (d N k T).
-//                   Without it, as computed: in mean forces per length^(d-1);
+//                   Without it, as computed: in mean forces per length^(d-1). With walls, the
+//                   stress is the average over the container volume V_c (Boundary::container_volume),
+//                   sigma = (1/V_c) [sum_pairs l_c (x) F_c n_c + sum_walls F_w r_i nu (x) nu] (Love's
+//                   formula: a wall contact's lever is r_i nu, nu the unit vector to the wall), in
+//                   mean forces per length^(d-1), not scaled (a recorded reduced pressure is then
+//                   not the bulk's collision virial); largest_net_force counts the wall forces;
 //   overlaps        only the counts, z_m, Z_m and Z_m_loaded: the forces, beta_0, components and the
 //                   stress are left empty, mean_force, pressure, deviator_norm, largest_net_force NaN.
 // Throws as packing_forces, and ForcesUnavailable when no contact carries a force.

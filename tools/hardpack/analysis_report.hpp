@@ -134,8 +134,7 @@ SectionReport analyze_walls(const AnalysisInput& input);
 
 // The sections that assume a periodic box (their normalisations, images or programs): skipped,
 // saying so, for a packing with walls or a container.
-inline constexpr const char* periodic_only_sections[] = {"fabric", "radial", "voronoi", "triclinic",
-                                                         "eos",    "certify", "forces", "subsets"};
+inline constexpr const char* periodic_only_sections[] = {"fabric", "radial", "voronoi", "triclinic", "eos", "subsets"};
 
 // --margin as a length: options.margin mean diameters of the packing.
 double margin_length(const AnalysisInput& input);

@@ -309,9 +309,7 @@ json analyze_packing(const AnalyzeOptions& options, const std::string& path, std
   // One certificate for the sections that read it; "forces" and "subsets" read a file's own
   // contact_forces, or its overlaps, instead (protocols/packing_forces.hpp).
   SharedCertificate certificate;
-  if (walled) {
-    certificate.failure = "the jamming certificate does not yet treat walls as constraints";
-  } else if (selected(options, "certify") || ((selected(options, "forces") || selected(options, "subsets")) &&
+  if (selected(options, "certify") || ((selected(options, "forces") || selected(options, "subsets")) &&
                                               force_source(packing, document, tolerance) == ForceSource::certificate)) {
     clock = std::chrono::steady_clock::now();
     certificate = shared_certificate(options, packing, network);
