@@ -6,7 +6,8 @@
 //   and the collective program lifts layers by the bound (not jammed);
 // - a pyramid of three disks in a box just wide enough, pressed by the lid: the forces' ratios are
 //   fixed by statics (floor = lid / 2 per disk, the upper contacts lid / sqrt 3, side wall = bottom
-//   pair force + upper contact / 2), whichever self-stress the certificate picks;
+//   pair force + upper contact / 2), whichever self-stress the certificate picks, and the mean
+//   stress by Love's formula with the walls' levers equals the walls' pressures (static balance);
 // - a square crystal between walls along y: the rows still slide along x (not jammed), and a disk
 //   in a disk container with a ring of neighbours: the rotation of the ring is removed, not floppy.
 #include <doctest/doctest.h>
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "analysis/force_network.hpp"
 #include "certify/jamming_certificate.hpp"
 #include "certify/rigid_motion_gauge.hpp"
 #include "support/lattices.hpp"
@@ -90,6 +92,12 @@ TEST_CASE("triangular crystal between flat walls: jammed, the counts by hand") {
   CHECK(c.wall_loads[0].contacts == nx);
   CHECK(c.wall_loads[0].total_force == doctest::Approx(c.wall_loads[1].total_force).epsilon(1e-9));
   CHECK(c.wall_loads[0].area == nx);
+  // sigma_yy over the box, Love's formula with the walls' levers, is the walls' pressure.
+  const Packing crystal = triangular_between_walls(nx, rows, 0);
+  ForceNetworkAnalysis analysis;
+  const ForceNetwork& network = analysis.compute(crystal, contact_force_vectors(crystal, c.force_balance),
+                                                 wall_force_vectors(crystal, c.force_balance));
+  CHECK(network.stress[3] == doctest::Approx(c.wall_loads[0].pressure).epsilon(1e-12));
   // The gauge holds the x translation only.
   std::vector<std::uint8_t> all(n, 1);
   const RigidMotionGauge gauge = rigid_motion_gauge(triangular_between_walls(nx, rows, 0), all, c.network.coordination);
@@ -173,6 +181,15 @@ TEST_CASE("three disks pressed by the lid: the wall forces are statics' values")
   REQUIRE(c.wall_loads.size() == 4);
   CHECK(c.wall_loads[3].wall == 3);
   CHECK(c.wall_loads[3].pressure == doctest::Approx(lid / 4).epsilon(1e-12));
+  // In static balance the mean stress over the box (Love's formula, walls' levers included) equals
+  // the walls' traction: sigma_xx the side walls' pressure, sigma_yy the floor's and the lid's.
+  ForceNetworkAnalysis analysis;
+  const ForceNetwork& network = analysis.compute(p, contact_force_vectors(p, f), wall_force_vectors(p, f));
+  CHECK(network.stress[0] == doctest::Approx(c.wall_loads[0].pressure).epsilon(1e-12));
+  CHECK(network.stress[3] == doctest::Approx(c.wall_loads[2].pressure).epsilon(1e-12));
+  CHECK(network.stress[3] == doctest::Approx(c.wall_loads[3].pressure).epsilon(1e-12));
+  CHECK(std::abs(network.stress[1]) < 1e-12);
+  CHECK(network.largest_net_force < 1e-12);
 }
 
 TEST_CASE("square crystal between flat walls along y: the rows slide along x, not jammed") {

@@ -1,6 +1,7 @@
 // hardpack analyze on packings with walls: a simple cubic crystal in a box walled along z gets its
 // walls section (exact wall contacts, share of the isostatic count, inner region, height profile in
-// the CSV), the sections that assume a periodic box are skipped saying so, and the wall options are
+// the CSV), the sections that assume a periodic box are skipped saying so, the certificate runs with the
+// walls as fixed bodies (not jammed: the rows still slide), and the wall options are
 // refused where they do not apply.
 #include <doctest/doctest.h>
 
@@ -37,7 +38,7 @@ std::filesystem::path walled_crystal(const TemporaryDirectory& dir, bool walled)
 
 }  // namespace
 
-TEST_CASE("analyze: a crystal walled along z: walls section, inner-region order, periodic-only sections skipped") {
+TEST_CASE("analyze: a crystal walled along z: walls section, inner-region order, periodic-only sections skipped, the certificate run") {
   const TemporaryDirectory dir("hardpack-cli-analyze-walls");
   const auto packing = walled_crystal(dir, true);
   const nlohmann::json a = analysis_document(dir, packing, {"--csv", (dir / "csv").string(), "--margin", "2"});
@@ -53,10 +54,15 @@ TEST_CASE("analyze: a crystal walled along z: walls section, inner-region order,
   CHECK(walls.at("inner_region").at("particles") == 72);
   CHECK(walls.at("inner_region").at("packing_fraction").get<double>() == doctest::Approx(std::numbers::pi / 6).epsilon(1e-14));
   CHECK(a.at("order").at("inner_region").at("particles") == 72);
-  for (const char* name : {"fabric", "radial", "voronoi", "triclinic", "eos", "certify", "forces"}) {
+  for (const char* name : {"fabric", "radial", "voronoi", "triclinic", "eos"}) {
     CAPTURE(name);
     CHECK(a.at("skipped").at(name).get<std::string>().find("periodic box") != std::string::npos);
   }
+  // The certificate treats the walls as fixed: they stop the columns along z, not the rows' slides
+  // along x and y, so the crystal is not jammed and has no jamming forces.
+  CHECK(a.at("certify").at("verdict") == "not jammed");
+  CHECK(a.at("certify").at("counts").at("backbone_wall_contacts") == 72);
+  CHECK(a.at("skipped").at("forces").get<std::string>().find("do not balance") != std::string::npos);
   // The profile's CSV: 60 bins of 0.1 from 0 to 6, integrating to the particles' volume.
   const auto table = hardpack::testing::read_csv_columns(dir / "csv" / "wall_profile_z.csv");
   const std::vector<double>& phi = table.at("packing_fraction");

@@ -20,6 +20,7 @@
 #include <boost/random/uniform_01.hpp>
 
 #include "certify/jamming_certificate.hpp"
+#include "jamming/gravity_settling.hpp"
 #include "jamming/sequential_lp_jamming.hpp"
 
 using namespace hardpack;
@@ -187,4 +188,60 @@ TEST_CASE("spheres in a cylinder periodic along its axis: jammed by the finish, 
   for (std::size_t k = 0; k < radii.size(); k += 2) radii[k] = 0.6;
   const Packing start = random_insertion(tube, radii, true, 11);
   check_finish(start, true, 2);
+}
+
+TEST_CASE("gravity settling: disks in a walled box come to rest, every weight balanced by its contacts") {
+  Packing box;
+  box.dimension = 2;
+  box.box = {4, 12};
+  box.boundary.periodic = {false, false, true};
+  SUBCASE("one disk falls to the floor and the floor carries its weight") {
+    Packing p = box;
+    p.positions = {1.3, 7.2};
+    p.radii = {0.5};
+    const GravitySettling settled = settle_under_gravity(p);
+    CHECK(settled.converged);
+    CHECK(settled.packing.positions[1] == doctest::Approx(0.5).epsilon(1e-12));
+    double floor = 0;
+    for (std::size_t c = 0; c < settled.contacts.size(); ++c)
+      if (settled.contacts[c].is_wall() && settled.contacts[c].wall == 2) floor += settled.forces[c];
+    CHECK(floor == doctest::Approx(1).epsilon(1e-9));
+  }
+  SUBCASE("seven disks of two sizes: at rest, supported, balanced, overlap-free") {
+    Packing p = box;
+    const std::vector<double> radii{0.5, 0.7, 0.5, 0.7, 0.5, 0.6, 0.5};
+    for (std::size_t k = 0; k < radii.size(); ++k) {
+      p.positions.push_back(0.8 + std::fmod(1.37 * static_cast<double>(k), 2.4));
+      p.positions.push_back(1 + 1.5 * static_cast<double>(k));
+      p.radii.push_back(radii[k]);
+    }
+    REQUIRE(smallest_pair_gap(p) > 0);
+    const GravitySettling settled = settle_under_gravity(p);
+    const Packing& q = settled.packing;
+    MESSAGE(settled.programs << " programs, energy decrease " << settled.energy_decrease);
+    CHECK(settled.converged);
+    CHECK(smallest_pair_gap(q) > -1e-12);
+    CHECK(smallest_wall_gap(q, false) > -1e-12);
+    // Weights: r^2 over the mean r^2. Every particle balanced: the contacts' pushes sum to its weight, upwards.
+    double mean_weight = 0;
+    for (double r : q.radii) mean_weight += r * r / static_cast<double>(q.size());
+    std::vector<std::array<double, 2>> net(q.size(), {0, 0});
+    for (std::size_t c = 0; c < settled.contacts.size(); ++c) {
+      const BackbonePair& contact = settled.contacts[c];
+      CHECK(settled.forces[c] >= -1e-9);
+      for (int a = 0; a < 2; ++a) {
+        net[contact.i][a] -= settled.forces[c] * contact.normal[a];
+        if (!contact.is_wall()) net[contact.j][a] += settled.forces[c] * contact.normal[a];
+      }
+    }
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      CHECK(std::abs(net[i][0]) < 1e-8);
+      CHECK(net[i][1] == doctest::Approx(q.radii[i] * q.radii[i] / mean_weight).epsilon(1e-8));
+    }
+    // The floor carries every weight: the total is N mean weights.
+    double floor = 0;
+    for (std::size_t c = 0; c < settled.contacts.size(); ++c)
+      if (settled.contacts[c].is_wall() && settled.contacts[c].wall == 2) floor += settled.forces[c];
+    CHECK(floor == doctest::Approx(static_cast<double>(q.size())).epsilon(1e-8));
+  }
 }
