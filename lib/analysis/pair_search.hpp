@@ -28,8 +28,8 @@ namespace hardpack {
 void check_packing_arrays(const Packing& packing, const char* caller);
 
 // check_packing_arrays, and periodic along every axis without a container: for the callers whose
-// rule assumes a periodic box (radial distributions, soft spheres, the jamming finish and the
-// certificate), which refuse walls saying so rather than answer as if the box were periodic.
+// rule assumes a periodic box (radial distributions, soft spheres), which refuse walls saying so
+// rather than answer as if the box were periodic.
 void check_periodic_packing(const Packing& packing, const char* caller);
 
 // Relative gap h = |s| / (r_i + r_j) - 1 of particles i and j at separation s (dimension values).
