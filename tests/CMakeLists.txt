@@ -28,10 +28,12 @@ foreach(source ${HARDPACK_TEST_SOURCES})
 endforeach()
 
 # Voro++ (Debian voro++-dev) is the independent reference for the radical Voronoi tests.
-if(TARGET test_voronoi_voropp)
-  find_library(VOROPP_LIBRARY voro++ REQUIRED)
-  target_link_libraries(test_voronoi_voropp PRIVATE ${VOROPP_LIBRARY})
-endif()
+foreach(name test_voronoi_voropp test_voronoi_walls)
+  if(TARGET ${name})
+    find_library(VOROPP_LIBRARY voro++ REQUIRED)
+    target_link_libraries(${name} PRIVATE ${VOROPP_LIBRARY})
+  endif()
+endforeach()
 
 # The certificate tests certify packings made by the LS protocol, and the exact-jamming tests start from them.
 foreach(name test_certify_ls_packings test_certify_rigidity test_certify_floppy_motion test_jamming_sequential_lp)

@@ -75,18 +75,28 @@ WallContacts Boundary::wall_contacts(std::span<const double> box, const double* 
       contact.relative_gap = gaps[side];
     }
   }
-  if (container) {
-    std::array<double, 3> offset{};
-    const double from_centre = distance_from_centre(*this, box, x, offset);
-    const double gap = (container->radius - from_centre) / r - 1;
-    if (from_centre > 0 && gap < max_gap) {
+  if (const auto nearest = nearest_container_point(box, x)) {
+    const double gap = nearest->distance / r - 1;
+    if (gap < max_gap) {
       WallContact& contact = contacts.emplace_back();
       contact.wall = container_wall;
-      for (std::size_t a = 0; a < box.size(); ++a) contact.normal[a] = -offset[a] / from_centre;
+      contact.normal = nearest->inward_normal;
       contact.relative_gap = gap;
     }
   }
   return contacts;
+}
+
+std::optional<ContainerSurfacePoint> Boundary::nearest_container_point(std::span<const double> box,
+                                                                       const double* x) const {
+  if (!container) return std::nullopt;
+  std::array<double, 3> offset{};
+  const double from_centre = distance_from_centre(*this, box, x, offset);
+  if (!(from_centre > 0)) return std::nullopt;
+  ContainerSurfacePoint point;
+  for (std::size_t a = 0; a < box.size(); ++a) point.inward_normal[a] = -offset[a] / from_centre;
+  point.distance = container->radius - from_centre;
+  return point;
 }
 
 double Boundary::container_volume(std::span<const double> box) const {

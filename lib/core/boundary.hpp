@@ -55,6 +55,14 @@ struct WallContact {
 // At most one per walled axis side plus the container: a particle can touch both planes of a thin axis.
 using WallContacts = boost::container::static_vector<WallContact, 7>;
 
+// The point of the container's surface nearest a point x inside: the inward unit normal there (from x's
+// offset to the centre line or point, over the axes the container bounds) and the distance from x to
+// it, radius - (distance from the centre line or point).
+struct ContainerSurfacePoint {
+  std::array<double, 3> inward_normal{};  // dimension components used
+  double distance = 0;
+};
+
 struct Boundary {
   std::array<bool, 3> periodic{true, true, true};  // per axis; the first `dimension` entries are used
   std::optional<Container> container;
@@ -78,6 +86,9 @@ struct Boundary {
   // centre has no defined normal and touches the container only if r >= radius (refused by
   // check_boundary for any particle that fits): it is then given none.
   WallContacts wall_contacts(std::span<const double> box, const double* x, double r, double max_gap) const;
+  // The container's surface point nearest x (the container wall of wall_contacts); none without a
+  // container or for x on its centre line or point, where the normal is not defined.
+  std::optional<ContainerSurfacePoint> nearest_container_point(std::span<const double> box, const double* x) const;
 
   // The volume available to the particles: the box volume, or the container's (pi R^2 L_axis for a
   // cylinder, 4/3 pi R^3 for a sphere, pi R^2 for a disk). The packing fraction's denominator.

@@ -53,12 +53,13 @@ double k_gamma_density(const KGammaResult& fit, double volume) {
   return boost::math::pdf(boost::math::gamma_distribution<double>(fit.k, fit.scale), volume - fit.minimum_volume);
 }
 
-const KGammaResult& KGammaFit::compute(const Packing& packing, const VoronoiResult& voronoi) {
-  if (voronoi.volume.size() != packing.size())
+const KGammaResult& KGammaFit::compute(const Packing& packing, const VoronoiResult& voronoi,
+                                       std::span<const std::uint8_t> cells) {
+  if (voronoi.volume.size() != packing.size() || !(cells.empty() || cells.size() == packing.size()))
     throw std::invalid_argument("k-Gamma fit: the tessellation is not of this packing");
   std::vector<double> volumes;
   for (std::size_t i = 0; i < packing.size(); ++i)
-    if (voronoi.volume[i] > 0) volumes.push_back(voronoi.volume[i]);
+    if (voronoi.volume[i] > 0 && (cells.empty() || cells[i])) volumes.push_back(voronoi.volume[i]);
   if (volumes.empty()) throw std::invalid_argument("k-Gamma fit: no cells");
   double minimum = options_.given_minimum;
   if (options_.minimum == KGammaOptions::Minimum::sample_minimum) {

@@ -16,6 +16,8 @@
 // - sample_minimum: the smallest cell of the sample (biased: it grows towards the bound with n).
 // - given: given_minimum.
 #include <cstddef>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/packing.hpp"
@@ -57,7 +59,8 @@ double k_gamma_density(const KGammaResult& fit, double volume);
 class KGammaFit {
  public:
   explicit KGammaFit(KGammaOptions options = {}) : options_(options) {}
-  const KGammaResult& compute(const Packing& packing, const VoronoiResult& voronoi);
+  // `cells`: 1 per particle whose cell is used (e.g. analysis/wall_profiles.hpp's inner region); empty: all.
+  const KGammaResult& compute(const Packing& packing, const VoronoiResult& voronoi, std::span<const std::uint8_t> cells = {});
   const KGammaResult& result() const { return result_; }
 
  private:

@@ -33,6 +33,12 @@ double cell_boundary_distance(const Packing& packing, const VoronoiResult& voron
     if (!(height > 0)) return nan;  // the centre is not inside its cell
     if (along > 0) nearest = std::min(nearest, height * distance / along);
   }
+  for (std::size_t f = voronoi.wall_face_offsets[i]; f < voronoi.wall_face_offsets[i + 1]; ++f) {
+    const VoronoiWallFace& wall = voronoi.wall_faces[f];
+    double along = 0;
+    for (int k = 0; k < d; ++k) along += wall.normal[k] * direction[k];
+    if (along > 0) nearest = std::min(nearest, wall.distance / along);
+  }
   return nearest;
 }
 
@@ -43,14 +49,20 @@ OrientationalFreeVolume::OrientationalFreeVolume(OrientationalFreeVolumeOptions 
 }
 
 const OrientationalFreeVolumeResult& OrientationalFreeVolume::compute(const Packing& packing,
-                                                                      const VoronoiResult& voronoi) {
+                                                                      const VoronoiResult& voronoi,
+                                                                      std::span<const std::uint8_t> cells) {
   const int d = packing.dimension;
-  if (voronoi.face_offsets.size() != packing.size() + 1 || voronoi.dimension != d)
+  if (voronoi.face_offsets.size() != packing.size() + 1 || voronoi.dimension != d ||
+      !(cells.empty() || cells.size() == packing.size()))
     throw std::invalid_argument("orientational free volume: the tessellation is not of this packing");
   OrientationalFreeVolumeResult result;
   result.samples.reserve(packing.size() * options_.directions);
   boost::random::uniform_on_sphere<double> uniform_direction(d);
   for (std::size_t i = 0; i < packing.size(); ++i) {
+    if (!cells.empty() && !cells[i]) {
+      result.samples.insert(result.samples.end(), options_.directions, std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
     // Monte Carlo over directions: the particle's own stream.
     RandomEngine engine = make_engine(options_.seed, RandomStream::directions, i);
     for (int m = 0; m < options_.directions; ++m) {

@@ -12,6 +12,7 @@
 // estimates the mean reduced free volume 1/phi - 1 of an equal-sphere packing.
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/packing.hpp"
@@ -21,7 +22,8 @@ namespace hardpack {
 
 // The distance from particle i's centre to the boundary of its cell along the unit vector `direction`
 // (dimension values): the nearest crossing of a face plane, min over faces f ahead of the direction of
-// h_f / (s . n_f), with n_f the unit separation across f and h_f the distance to the radical plane.
+// h_f / (s . n_f), with n_f the unit separation across f and h_f the distance to the radical plane,
+// the cell's wall faces included (their outward normals and distances).
 // NaN for a hidden particle or one whose centre lies outside its own cell (overlapping spheres).
 double cell_boundary_distance(const Packing& packing, const VoronoiResult& voronoi, std::size_t i,
                               const double* direction);
@@ -42,7 +44,10 @@ struct OrientationalFreeVolumeResult {
 class OrientationalFreeVolume {
  public:
   explicit OrientationalFreeVolume(OrientationalFreeVolumeOptions options = {});
-  const OrientationalFreeVolumeResult& compute(const Packing& packing, const VoronoiResult& voronoi);
+  // `cells`: 1 per particle sampled (e.g. analysis/wall_profiles.hpp's inner region), the others' samples
+  // NaN; empty: all.
+  const OrientationalFreeVolumeResult& compute(const Packing& packing, const VoronoiResult& voronoi,
+                                               std::span<const std::uint8_t> cells = {});
   const OrientationalFreeVolumeResult& result() const { return result_; }
 
  private:

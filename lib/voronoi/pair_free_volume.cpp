@@ -8,13 +8,16 @@
 
 namespace hardpack {
 
-PairFreeVolumeResult pair_free_volume(const Packing& packing, const VoronoiResult& voronoi, int survival_points) {
+PairFreeVolumeResult pair_free_volume(const Packing& packing, const VoronoiResult& voronoi, int survival_points,
+                                      std::span<const std::uint8_t> cells) {
   const int d = packing.dimension;
-  if (voronoi.face_offsets.size() != packing.size() + 1 || voronoi.dimension != d)
+  if (voronoi.face_offsets.size() != packing.size() + 1 || voronoi.dimension != d ||
+      !(cells.empty() || cells.size() == packing.size()))
     throw std::invalid_argument("pair free volume: the tessellation is not of this packing");
   PairFreeVolumeResult result;
   result.samples.reserve(voronoi.faces.size());
   for (std::size_t i = 0; i < packing.size(); ++i) {
+    if (!cells.empty() && !cells[i]) continue;
     for (std::size_t f = voronoi.face_offsets[i]; f < voronoi.face_offsets[i + 1]; ++f) {
       const double* separation = voronoi.face_separation(f);
       double squared = 0;

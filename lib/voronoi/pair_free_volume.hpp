@@ -12,6 +12,8 @@
 // each pair once from either side, which leaves the distribution unchanged). These are the pairs whose
 // separation bounds the cell along their bond: for equal spheres the face lies at r/2, so omega^r of a
 // neighbour is omega^s in its direction whenever the bond's midpoint is on the cell's boundary.
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/packing.hpp"
@@ -27,6 +29,8 @@ struct PairFreeVolumeResult {
 };
 
 // `voronoi` must be this packing's tessellation. Throws std::invalid_argument for survival_points < 2.
-PairFreeVolumeResult pair_free_volume(const Packing& packing, const VoronoiResult& voronoi, int survival_points = 201);
+// `cells`: 1 per particle whose faces are sampled (e.g. analysis/wall_profiles.hpp's inner region); empty: all.
+PairFreeVolumeResult pair_free_volume(const Packing& packing, const VoronoiResult& voronoi, int survival_points = 201,
+                                      std::span<const std::uint8_t> cells = {});
 
 }  // namespace hardpack

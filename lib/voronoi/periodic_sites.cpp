@@ -10,51 +10,87 @@ namespace hardpack::voronoi_detail {
 
 namespace {
 
-// Every image shift (in box lengths, per axis) that brings coordinate x into [-skin, L + skin).
-std::vector<int> image_shifts(double x, double length, double skin) {
-  std::vector<int> shifts;
+// One coordinate of an image along one axis: the wall it lies beyond (-1 for the particle's own
+// coordinate and its periodic translates) and whether it is the particle's own coordinate.
+struct AxisImage {
+  double coordinate;
+  int wall;
+  bool own;
+};
+
+// Every periodic translate of coordinate x inside [-skin, L + skin).
+std::vector<AxisImage> periodic_images(double x, double length, double skin) {
+  std::vector<AxisImage> images;
   const int reach = static_cast<int>(std::ceil(skin / length)) + 1;
   for (int n = -reach; n <= reach; ++n) {
     const double image = x + n * length;
-    if (image >= -skin && image < length + skin) shifts.push_back(n);
+    if (image >= -skin && image < length + skin) images.push_back({image, -1, n == 0});
   }
-  return shifts;
+  return images;
+}
+
+// Every image of x (0 < x < L) under the reflections in the planes 0 and L of axis a, 2kL + x and
+// 2kL - x, inside [-skin, L + skin).
+std::vector<AxisImage> mirror_images(double x, double length, double skin, int axis) {
+  std::vector<AxisImage> images;
+  const int reach = static_cast<int>(std::ceil(skin / length)) + 1;
+  for (int k = -reach; k <= reach; ++k)
+    for (const double image : {2 * k * length + x, 2 * k * length - x}) {
+      if (!(image >= -skin && image < length + skin)) continue;
+      const bool own = k == 0 && image == x;
+      images.push_back({image, own ? -1 : 2 * axis + (image > 0 ? 1 : 0), own});
+    }
+  return images;
 }
 
 }  // namespace
 
 PeriodicSites make_periodic_sites(const Packing& packing, double skin) {
   const int d = packing.dimension;
+  const Boundary& boundary = packing.boundary;
   PeriodicSites sites;
   sites.dimension = d;
   sites.box = packing.box;
   sites.skin = skin;
   sites.particles = packing.size();
 
-  const auto add_site = [&](std::uint32_t i, const std::array<double, 3>& x) {
+  const auto add_site = [&](std::uint32_t i, const std::array<double, 3>& x, int wall) {
     sites.coordinates.insert(sites.coordinates.end(), x.begin(), x.begin() + d);
     sites.weights.push_back(packing.radii[i] * packing.radii[i]);
     sites.particle.push_back(i);
+    sites.wall.push_back(static_cast<std::int8_t>(wall));
   };
 
   std::vector<std::array<double, 3>> wrapped(packing.size());
   for (std::uint32_t i = 0; i < packing.size(); ++i) {
-    for (int k = 0; k < d; ++k) wrapped[i][k] = wrap_into_box(packing.position(i)[k], packing.box[k]);
-    add_site(i, wrapped[i]);
+    for (int k = 0; k < d; ++k) wrapped[i][k] = packing.position(i)[k];
+    boundary.wrap(packing.box, wrapped[i].data());
+    add_site(i, wrapped[i], -1);
   }
-  // Images: the Cartesian product of the per-axis shifts, the zero shift excluded.
+  // Images: the Cartesian product of the per-axis images, the particle itself excluded.
+  const AxisImage unused{0, -1, true};
   for (std::uint32_t i = 0; i < packing.size(); ++i) {
-    std::array<std::vector<int>, 3> shifts{std::vector<int>{0}, std::vector<int>{0}, std::vector<int>{0}};
-    for (int k = 0; k < d; ++k) shifts[k] = image_shifts(wrapped[i][k], packing.box[k], skin);
-    for (int nx : shifts[0])
-      for (int ny : shifts[1])
-        for (int nz : shifts[2]) {
-          if (nx == 0 && ny == 0 && nz == 0) continue;
-          const std::array<int, 3> n{nx, ny, nz};
+    std::array<std::vector<AxisImage>, 3> images{std::vector{unused}, std::vector{unused}, std::vector{unused}};
+    for (int k = 0; k < d; ++k)
+      images[k] = boundary.periodic[k] ? periodic_images(wrapped[i][k], packing.box[k], skin)
+                                       : mirror_images(wrapped[i][k], packing.box[k], skin, k);
+    for (const AxisImage& x : images[0])
+      for (const AxisImage& y : images[1])
+        for (const AxisImage& z : images[2]) {
+          if (x.own && y.own && z.own) continue;
+          const std::array<AxisImage, 3> axis_image{x, y, z};
           std::array<double, 3> image{};
-          for (int k = 0; k < d; ++k) image[k] = wrapped[i][k] + n[k] * packing.box[k];
-          add_site(i, image);
+          int wall = -1;
+          for (int k = 0; k < d; ++k) {
+            image[k] = axis_image[k].coordinate;
+            if (wall < 0) wall = axis_image[k].wall;
+          }
+          add_site(i, image, wall);
         }
+  }
+  if (boundary.container) {
+    sites.cuts.reserve(packing.size());
+    for (std::uint32_t i = 0; i < packing.size(); ++i) sites.cuts.push_back(container_cut(packing, i));
   }
   sites.largest_box = *std::max_element(packing.box.begin(), packing.box.end());
   sites.max_weight = sites.weights.empty() ? 0.0 : *std::max_element(sites.weights.begin(), sites.weights.end());

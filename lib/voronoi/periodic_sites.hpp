@@ -1,6 +1,13 @@
 #pragma once
-// The weighted sites of a periodic power diagram: every particle plus its periodic images inside the
-// box widened by a skin on every side. The non-periodic power diagram of these sites has the right cell
+// The weighted sites of a power diagram whose cells are a bounded packing's radical cells: every
+// particle plus its images inside the box widened by a skin on every side. Along a periodic axis the
+// images are the periodic translates. Along a non-periodic axis they are the mirror images across its
+// planes x_a = 0 and x_a = L_a, repeated (the group the two reflections generate: 2kL + x and 2kL - x):
+// a particle and its mirror image have equal weights, so their radical plane is the wall, and inside
+// the slab 0 < x_a < L_a every particle is nearer (in power) than any image of itself across it, so the
+// cells of the particles are their power cells cut by the box's planes. Every non-periodic axis is
+// mirrored, the axes a container bounds included: the box's planes there bound cells only outside the
+// container (see container_cut.hpp). The non-periodic power diagram of these sites has the right cell
 // for every particle once the skin is thick enough; skin_needed() says how thick.
 #include <algorithm>
 #include <cmath>
@@ -9,6 +16,7 @@
 #include <vector>
 
 #include "core/packing.hpp"
+#include "voronoi/container_cut.hpp"
 
 namespace hardpack::voronoi_detail {
 
@@ -20,6 +28,12 @@ struct PeriodicSites {
   std::vector<double> coordinates;      // size() * dimension, site-major
   std::vector<double> weights;          // r^2 of the site's particle
   std::vector<std::uint32_t> particle;  // the particle each site is an image of
+  // Per site: -1 for a particle or a periodic image of one; for a mirror image, the wall
+  // (core/boundary.hpp's id) of the box plane it lies beyond (the first such axis). A face against a
+  // mirror image lies on that plane.
+  std::vector<std::int8_t> wall;
+  // Per particle when the packing has a container, else empty: the plane that cuts its cell.
+  std::vector<ContainerCut> cuts;
   double max_weight = 0;
   double largest_box = 0;
 
@@ -27,6 +41,8 @@ struct PeriodicSites {
   const double* position(std::size_t site) const { return coordinates.data() + site * dimension; }
 };
 
+// Positions are wrapped along the periodic axes; along the others they must lie strictly inside the
+// box (the caller checks).
 PeriodicSites make_periodic_sites(const Packing& packing, double skin);
 
 // The skin from which a vertex of the diagram, at `centre` with power `power` (squared orthosphere

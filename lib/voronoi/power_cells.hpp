@@ -1,7 +1,9 @@
 #pragma once
 // The CGAL side of the radical tessellation, behind hardpack's own types: one translation unit per
 // dimension builds the regular triangulation of the periodic sites and reads the particles' power
-// cells off its dual (and, in 3D when asked, its tetrahedra).
+// cells off its dual (and, in 3D when asked, its tetrahedra), cut by the container when there is one
+// (container_cut.hpp): the faces' areas are clipped to the cut, and the cut itself adds a face whose
+// area follows from the closed surface's vector area, sum_F A_F n_F = 0.
 #include <cstdint>
 #include <vector>
 
@@ -19,6 +21,10 @@ struct PowerCells {
   std::vector<std::uint32_t> face_count;
   std::vector<VoronoiFace> faces;
   std::vector<double> face_separations;     // per face, dimension values: neighbour's site - particle's centre
+  // Per face: -1 against a particle (or its periodic image), else the wall it lies on (core/boundary.hpp's
+  // id): a box plane (against a mirror image) or the container's cut (container_cut.hpp), whose
+  // separation is then that of a mirror image across the cut plane, 2 delta n.
+  std::vector<std::int8_t> face_walls;
   std::vector<DelaunayTetrahedron> tetrahedra;  // 3D, when options.tetrahedra: each periodic one once
   // The smallest skin that certifies every diagram vertex on a particle's cell (see skin_needed());
   // +inf when a particle's cell is unbounded. The cells are right when this is <= sites.skin.

@@ -90,10 +90,14 @@ PowerCells power_cells(const PeriodicSites& sites) {
 
   cells.faces.reserve(7 * n);  // 6 edges per cell on average
   cells.face_separations.reserve(14 * n);
+  cells.face_walls.reserve(7 * n);
+  std::vector<double> clipped_lengths;  // per edge of the current cell, with a container cut
   // Each edge (i, j) of the triangulation is dual to the edge of i's cell on the radical line of i and
   // j, between the power centres of the two triangles on it. The cell area is the sum of the triangles
   // from p_i over its edges, with signed heights: p_i can lie outside its own cell. Vertices go in
   // storage order, which follows the spatially sorted insertion: neighbouring work stays in cache.
+  // With a container cut, each edge is also clipped to the particle's side of the cut line, and those
+  // lengths are used when a corner of the cell lies beyond the line.
   for (auto it = triangulation.finite_vertices_begin(); it != triangulation.finite_vertices_end(); ++it) {
     const typename Triangulation::Vertex_handle v = it;
     const std::uint32_t i = v->info();
@@ -102,7 +106,11 @@ PowerCells power_cells(const PeriodicSites& sites) {
     const Point p_i = position(v->point());
     const double w_i = CGAL::to_double(v->point().weight());
     cells.first_face[i] = static_cast<std::uint32_t>(cells.faces.size());
-    double area = 0;
+    const ContainerCut* cut = sites.cuts.empty() || !std::isfinite(sites.cuts[i].distance) ? nullptr : &sites.cuts[i];
+    bool cut_off = false;  // whether a corner of the cell lies beyond the cut line
+    double area = 0, clipped_area = 0;
+    double cut_length = 0;  // -sum_F l_F n_F . n_cut: the closed boundary's vector length vanishes
+    clipped_lengths.clear();
     auto edge = triangulation.incident_edges(v);
     const auto first = edge;
     do {
@@ -116,7 +124,23 @@ PowerCells power_cells(const PeriodicSites& sites) {
       area += length * (distance * distance + w_i - w_j) / (4 * distance);
       cells.faces.push_back({sites.particle[neighbour->info()], length});
       cells.face_separations.insert(cells.face_separations.end(), separation.data(), separation.data() + 2);
+      cells.face_walls.push_back(sites.wall[neighbour->info()]);
+      if (cut) {
+        const Point corner = face->info() - p_i, other = face->neighbor(opposite)->info() - p_i;
+        cut_off = cut_off || excess(*cut, corner.data(), 2) > 0 || excess(*cut, other.data(), 2) > 0;
+        const double clipped = clipped_length(*cut, corner.data(), other.data());
+        clipped_area += clipped * (distance * distance + w_i - w_j) / (4 * distance);
+        cut_length -= clipped * (separation.x() * cut->normal[0] + separation.y() * cut->normal[1]) / distance;
+        clipped_lengths.push_back(clipped);
+      }
     } while (++edge != first);
+    if (cut_off) {
+      area = clipped_area + cut_length * cut->distance / 2;
+      for (std::size_t f = 0; f < clipped_lengths.size(); ++f) cells.faces[cells.first_face[i] + f].area = clipped_lengths[f];
+      cells.faces.push_back({i, cut_length});
+      for (int k = 0; k < 2; ++k) cells.face_separations.push_back(2 * cut->distance * cut->normal[k]);
+      cells.face_walls.push_back(container_wall);
+    }
     cells.volume[i] = area;
     cells.face_count[i] = static_cast<std::uint32_t>(cells.faces.size()) - cells.first_face[i];
   }

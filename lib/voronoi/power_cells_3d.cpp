@@ -84,17 +84,21 @@ Point position(const WeightedPoint& p) {
 // Each periodic tetrahedron of the triangulation once: the copy whose key corner, the one with the
 // smallest particle index (ties, between images of one particle, by lexicographic position: a rule
 // every translated copy agrees on), is a particle itself rather than an image. That copy is on the
-// particle's certified cell, hence right.
+// particle's certified cell, hence right. A tetrahedron with a mirror image among its corners
+// (periodic_sites.hpp) belongs to the walls' reflection, not to the packing, and is left out.
 template <class Triangulation>
 std::vector<DelaunayTetrahedron> periodic_tetrahedra(const Triangulation& triangulation, const PeriodicSites& sites) {
   std::vector<DelaunayTetrahedron> tetrahedra;
   for (auto c : triangulation.finite_cell_handles()) {
     std::array<std::uint32_t, 4> site;
     std::array<Point, 4> corner;
+    bool mirrored = false;
     for (int m = 0; m < 4; ++m) {
       site[m] = c->vertex(m)->info().site;
       corner[m] = position(c->vertex(m)->point());
+      mirrored = mirrored || sites.wall[site[m]] >= 0;
     }
+    if (mirrored) continue;
     const auto key_order = [&](int a, int b) {
       const std::uint32_t pa = sites.particle[site[a]], pb = sites.particle[site[b]];
       if (pa != pb) return pa < pb;
@@ -178,16 +182,21 @@ PowerCells power_cells(const PeriodicSites& sites, bool with_tetrahedra) {
   // cell over i's star: each tetrahedron adds the triangle (p_i, its centre, the next centre
   // counter-clockwise about the edge), projected on the edge direction. The cell volume is the sum of
   // the pyramids from p_i over its faces, with signed heights: p_i can lie outside its own cell.
+  // With a container cut, each triangle is also clipped to the particle's side of the cut plane (a
+  // signed fan stays a signed decomposition when intersected with a half-space), and those areas are
+  // used when a corner of the cell lies beyond the plane.
   struct Face {
     typename Triangulation::Vertex_handle neighbour;
     Point separation;  // from p_i to the neighbour's site
     Point normal;      // unit vector along it
     double height;     // signed distance from p_i to the radical plane along the normal
     double twice_area = 0;
+    double clipped_twice_area = 0;
   };
   std::vector<Face> faces;
   cells.faces.reserve(16 * n);  // about 14.3 faces per cell in a random packing
   cells.face_separations.reserve(48 * n);
+  cells.face_walls.reserve(16 * n);
   // Vertices in storage order, which follows the spatially sorted insertion: neighbouring work stays
   // in cache, unlike particle order.
   for (auto v : triangulation.finite_vertex_handles()) {
@@ -199,9 +208,12 @@ PowerCells power_cells(const PeriodicSites& sites, bool with_tetrahedra) {
     star.clear();
     triangulation.incident_cells(v, std::back_inserter(star));
     faces.clear();
+    const ContainerCut* cut = sites.cuts.empty() || !std::isfinite(sites.cuts[i].distance) ? nullptr : &sites.cuts[i];
+    bool cut_off = false;  // whether a corner of the cell lies beyond the cut plane
     for (const auto& cell : star) {
       const int a = cell->index(v);
       const Point corner = cell->info() - p_i;
+      cut_off = cut_off || (cut && excess(*cut, corner.data(), 3) > 0);
       for (int b = 0; b < 4; ++b) {
         if (b == a) continue;
         const auto neighbour = cell->vertex(b);
@@ -215,20 +227,35 @@ PowerCells power_cells(const PeriodicSites& sites, bool with_tetrahedra) {
               {neighbour, separation, separation / distance, (distance * distance + w_i - w_j) / (2 * distance)});
         }
         const Point next = cell->neighbor(next_around_edge[a][b])->info() - p_i;
-        faces[face].twice_area += corner.cross(next).dot(faces[face].normal);
+        Face& f = faces[face];
+        f.twice_area += corner.cross(next).dot(f.normal);
+        if (cut) {
+          const Point foot = f.height * f.normal;  // p_i projected on the face's plane
+          f.clipped_twice_area += clipped_twice_area(*cut, foot.data(), corner.data(), next.data(), f.normal.data());
+        }
       }
     }
     double volume = 0;
+    double cut_area = 0;  // -sum_F A_F n_F . n_cut: the closed surface's vector area vanishes
     cells.first_face[i] = static_cast<std::uint32_t>(cells.faces.size());
     for (const Face& face : faces) {
-      const double area = 0.5 * face.twice_area;
+      const double area = 0.5 * (cut_off ? face.clipped_twice_area : face.twice_area);
       volume += area * face.height / 3;
+      if (cut_off) cut_area -= area * (face.normal.x() * cut->normal[0] + face.normal.y() * cut->normal[1] +
+                                       face.normal.z() * cut->normal[2]);
       cells.faces.push_back({sites.particle[face.neighbour->info().site], area});
       cells.face_separations.insert(cells.face_separations.end(), face.separation.begin(), face.separation.end());
+      cells.face_walls.push_back(sites.wall[face.neighbour->info().site]);
       face.neighbour->info().face = -1;
     }
+    if (cut_off) {
+      volume += cut_area * cut->distance / 3;
+      cells.faces.push_back({i, cut_area});
+      for (int k = 0; k < 3; ++k) cells.face_separations.push_back(2 * cut->distance * cut->normal[k]);
+      cells.face_walls.push_back(container_wall);
+    }
     cells.volume[i] = volume;
-    cells.face_count[i] = static_cast<std::uint32_t>(faces.size());
+    cells.face_count[i] = static_cast<std::uint32_t>(cells.faces.size()) - cells.first_face[i];
   }
   return cells;
 }

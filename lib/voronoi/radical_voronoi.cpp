@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -32,6 +33,17 @@ void validate(const Packing& packing) {
     if (!std::isfinite(x)) throw std::invalid_argument("RadicalVoronoi: positions must be finite");
   for (double r : packing.radii)
     if (!(r >= 0 && std::isfinite(r))) throw std::invalid_argument("RadicalVoronoi: radii must be >= 0");
+  if (packing.boundary.fully_periodic(d)) return;
+  try {
+    check_boundary(packing.boundary, packing.box);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("RadicalVoronoi: ") + e.what());
+  }
+  // A centre on a wall would coincide with its own mirror image.
+  for (std::size_t i = 0; i < packing.size(); ++i)
+    if (!(packing.boundary.clearance(packing.box, packing.position(i)) > 0))
+      throw std::invalid_argument("RadicalVoronoi: the centre of particle " + std::to_string(i) +
+                                  " is not strictly inside the walls");
 }
 
 // Regular triangulations of periodic sites, the skin widened until every particle's cell is certified.
@@ -53,6 +65,19 @@ PowerCells certified_power_cells(const Packing& packing, const VoronoiOptions& o
     if (skin > 16 * largest_box) throw std::runtime_error("RadicalVoronoi: cells could not be certified");
     skin = std::isfinite(cells.skin_needed) ? std::max(1.5 * skin, 1.1 * cells.skin_needed) : 2 * skin;
   }
+}
+
+// Face f as a wall face: its plane is the radical plane of the particle and its mirror image across
+// the wall, equal weights, so it bisects their separation s: normal s / |s|, distance |s| / 2.
+VoronoiWallFace wall_face(const PowerCells& cells, std::uint32_t f, int d) {
+  VoronoiWallFace face{cells.face_walls[f], cells.faces[f].area, {}, 0};
+  const double* separation = cells.face_separations.data() + static_cast<std::size_t>(f) * d;
+  double squared = 0;
+  for (int k = 0; k < d; ++k) squared += separation[k] * separation[k];
+  const double length = std::sqrt(squared);
+  for (int k = 0; k < d; ++k) face.normal[k] = separation[k] / length;
+  face.distance = length / 2;
+  return face;
 }
 
 }  // namespace
@@ -83,13 +108,24 @@ const VoronoiResult& RadicalVoronoi::compute(const Packing& packing) {
   const double smallest_area =
       options_.face_area_tolerance * std::pow(packing.box_volume() / n, (d - 1.0) / d);
   result.face_offsets.assign(n + 1, 0);
+  result.wall_face_offsets.assign(n + 1, 0);
   result.faces.reserve(cells.faces.size());
   result.face_separations.reserve(cells.face_separations.size());
   std::vector<std::uint32_t> listed;  // indices into cells.faces of particle i's listed faces
   for (std::size_t i = 0; i < n; ++i) {
     listed.clear();
-    for (std::uint32_t k = 0; k < cells.face_count[i]; ++k)
-      if (cells.faces[cells.first_face[i] + k].area > smallest_area) listed.push_back(cells.first_face[i] + k);
+    for (std::uint32_t k = 0; k < cells.face_count[i]; ++k) {
+      const std::uint32_t f = cells.first_face[i] + k;
+      if (!(cells.faces[f].area > smallest_area)) continue;
+      if (cells.face_walls[f] < 0) {
+        listed.push_back(f);
+      } else {
+        result.wall_faces.push_back(wall_face(cells, f, d));
+      }
+    }
+    std::sort(result.wall_faces.begin() + result.wall_face_offsets[i], result.wall_faces.end(),
+              [](const VoronoiWallFace& a, const VoronoiWallFace& b) { return a.wall < b.wall; });
+    result.wall_face_offsets[i + 1] = static_cast<std::uint32_t>(result.wall_faces.size());
     std::sort(listed.begin(), listed.end(), [&](std::uint32_t a, std::uint32_t b) {
       const VoronoiFace &fa = cells.faces[a], &fb = cells.faces[b];
       return fa.neighbour != fb.neighbour ? fa.neighbour < fb.neighbour : fa.area < fb.area;

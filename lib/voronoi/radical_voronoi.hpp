@@ -1,8 +1,15 @@
 #pragma once
-// Radical (Laguerre, power) tessellation of a periodic packing: the power diagram of the centres with
-// weights r_i^2, in 2D and 3D. Per particle: cell volume (area in 2D), local packing fraction, reduced
-// free volume and the faces (edges in 2D) with their neighbours, and on request (3D) the tetrahedra of
-// the dual regular triangulation. One compute(), plain array results.
+// Radical (Laguerre, power) tessellation of a packing: the power diagram of the centres with weights
+// r_i^2, in 2D and 3D. Per particle: cell volume (area in 2D), local packing fraction, reduced free
+// volume and the faces (edges in 2D) with their neighbours, its wall faces, and on request (3D) the
+// tetrahedra of the dual regular triangulation. One compute(), plain array results.
+//
+// The packing's boundary (core/boundary.hpp) bounds the cells, as Voro++'s container_poly with the
+// same periodic flags, the box as its bounds and wall_cylinder / wall_sphere for a container: along a
+// periodic axis the cells are periodic; along a non-periodic one they are cut by the box's planes
+// x_a = 0 and x_a = L_a (periodic_sites.hpp); a container cuts each cell by its own tangent plane
+// (container_cut.hpp). Periodic and planar-walled cells tile the box; cells cut by a container cover it
+// and overhang it slightly, so their volumes sum to a little more than the container's.
 //
 // A particle whose power cell is empty (a "hidden" point; possible only when spheres overlap, e.g. a
 // small sphere inside a large one) has volume 0, no faces, and NaN local packing fraction and reduced
@@ -33,6 +40,14 @@ struct VoronoiFace {
   double area;              // facet area in 3D, edge length in 2D
 };
 
+// A face of a cell on a wall: a box plane of a non-periodic axis or the container's cut plane.
+struct VoronoiWallFace {
+  int wall;                       // core/boundary.hpp's id: 2a, 2a + 1 the planes of axis a, container_wall
+  double area;                    // facet area in 3D, edge length in 2D
+  std::array<double, 3> normal;   // outward unit normal of the face's plane (dimension components used)
+  double distance;                // from the particle's centre to that plane
+};
+
 // A tetrahedron of the regular triangulation, dual to a vertex of the tessellation: four particles
 // whose cells meet at a point. The corners are the centres of the periodic images that form it (edges
 // are plain differences, even across the boundary); corner 0 lies in the box; positively oriented,
@@ -49,15 +64,23 @@ struct VoronoiResult {
   std::vector<double> local_packing_fraction;  // V_g,i / W_i (V_g the particle's own volume); NaN if hidden
   std::vector<double> reduced_free_volume;     // omega_i = (W_i - V_g,i) / V_g,i (Song-Wang-Makse); NaN if hidden
   std::vector<std::uint32_t> face_offsets;     // CSR, size N + 1: faces of i are [face_offsets[i], face_offsets[i+1])
-  std::vector<VoronoiFace> faces;              // sorted by neighbour within each particle
+  std::vector<VoronoiFace> faces;              // sorted by neighbour within each particle; walls are not listed here
   // Per face, `dimension` values: the vector from the particle's centre to the centre of the neighbour's
   // image across the face (the face lies on their radical plane).
   std::vector<double> face_separations;
-  std::vector<DelaunayTetrahedron> tetrahedra;  // 3D with VoronoiOptions::tetrahedra: each periodic one once
-  double total_volume = 0;                     // sum of W_i: the box volume up to round-off
-  double mean_reduced_free_volume = 0;         // (sum W - sum V_g) / sum V_g = 1/phi - 1
+  // CSR, size N + 1, and the wall faces of each cell (none in a periodic box), in increasing wall id.
+  std::vector<std::uint32_t> wall_face_offsets;
+  std::vector<VoronoiWallFace> wall_faces;
+  // 3D with VoronoiOptions::tetrahedra: each periodic one once; with walls, only those whose corners
+  // are particles or their periodic images (none is a mirror image across a wall).
+  std::vector<DelaunayTetrahedron> tetrahedra;
+  // sum of W_i: the box volume up to round-off (periodic or planar walls); with a container slightly
+  // more than the container's volume (the cells overhang it).
+  double total_volume = 0;
+  double mean_reduced_free_volume = 0;         // (sum W - sum V_g) / sum V_g; = 1/phi - 1 when the cells tile the box
 
   std::uint32_t face_count(std::size_t i) const { return face_offsets[i + 1] - face_offsets[i]; }
+  std::uint32_t wall_face_count(std::size_t i) const { return wall_face_offsets[i + 1] - wall_face_offsets[i]; }
   const double* face_separation(std::size_t face) const { return face_separations.data() + face * dimension; }
 };
 

@@ -61,8 +61,10 @@ TriclinicCells::TriclinicCells(TriclinicCellOptions options) : options_(options)
     throw std::invalid_argument("triclinic cells: contact_tolerance must be >= 0");
 }
 
-const TriclinicCellResult& TriclinicCells::compute(const Packing& packing, const VoronoiResult& voronoi) {
-  if (packing.dimension != 3 || voronoi.dimension != 3 || voronoi.volume.size() != packing.size())
+const TriclinicCellResult& TriclinicCells::compute(const Packing& packing, const VoronoiResult& voronoi,
+                                                   std::span<const std::uint8_t> corners) {
+  if (packing.dimension != 3 || voronoi.dimension != 3 || voronoi.volume.size() != packing.size() ||
+      !(corners.empty() || corners.size() == packing.size()))
     throw std::invalid_argument("triclinic cells: needs a 3D packing and its tessellation");
   if (voronoi.tetrahedra.empty())
     throw std::invalid_argument("triclinic cells: the tessellation lists no tetrahedra (VoronoiOptions::tetrahedra)");
@@ -82,6 +84,10 @@ const TriclinicCellResult& TriclinicCells::compute(const Packing& packing, const
       std::array<int, 3> others;
       for (int m = 0, k = 0; m < 4; ++m)
         if (m != a) others[k++] = m;
+      if (!corners.empty() && !corners[t.particles[a]]) {
+        result.degrees_of_freedom.push_back(not_a_cell);
+        continue;
+      }
       if (options_.corners == TriclinicCellOptions::Corners::contacts &&
           !(is_contact(t, a, others[0]) && is_contact(t, a, others[1]) && is_contact(t, a, others[2]))) {
         result.degrees_of_freedom.push_back(not_a_cell);

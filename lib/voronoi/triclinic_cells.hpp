@@ -41,6 +41,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/packing.hpp"
@@ -88,7 +89,7 @@ inline constexpr std::array<double, 4> equipartition_line{0.0, 1.0 / 6, 2.0 / 6,
 
 struct TriclinicCellResult {
   // Per corner, 4 per tetrahedron in the order of VoronoiResult::tetrahedra and their corners: the
-  // type, or 255 for a corner that is not a cell (Corners::contacts).
+  // type, or 255 for a corner that is not a cell (Corners::contacts, or a corner left out by compute's `corners`).
   std::vector<std::uint8_t> degrees_of_freedom;
   std::vector<TriclinicCellAngles> cell_angles;  // per cell, in the order of the corners
   std::size_t tetrahedra = 0;
@@ -99,7 +100,10 @@ class TriclinicCells {
  public:
   explicit TriclinicCells(TriclinicCellOptions options = {});
   // `voronoi` must be this 3D packing's tessellation computed with VoronoiOptions::tetrahedra = true.
-  const TriclinicCellResult& compute(const Packing& packing, const VoronoiResult& voronoi);
+  // `corners`: 1 per particle that may be a cell's corner A (e.g. analysis/wall_profiles.hpp's inner
+  // region); a corner that may not is not a cell (255). Empty: all.
+  const TriclinicCellResult& compute(const Packing& packing, const VoronoiResult& voronoi,
+                                     std::span<const std::uint8_t> corners = {});
   const TriclinicCellResult& result() const { return result_; }
 
  private:

@@ -1,5 +1,6 @@
 #include "voronoi/voronoi_neighbours.hpp"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -22,9 +23,11 @@ WeightedNeighbourList voronoi_neighbours(const Packing& packing, const VoronoiRe
       const std::uint32_t j = voronoi.faces[f].neighbour;
       // The separation across the face against the minimum image, to round-off in the box length.
       const double* separation = voronoi.face_separation(f);
+      std::array<double, 3> image{};
+      for (int k = 0; k < d; ++k) image[k] = packing.position(j)[k] - packing.position(i)[k];
+      packing.boundary.minimum_image(packing.box, image.data());
       for (int k = 0; k < d; ++k) {
-        const double image = minimum_image(packing.position(j)[k] - packing.position(i)[k], packing.box[k]);
-        if (j == i || std::abs(image - separation[k]) > 1e-9 * packing.box[k])
+        if (j == i || std::abs(image[k] - separation[k]) > 1e-9 * packing.box[k])
           throw std::invalid_argument("voronoi neighbours: the face between particles " + std::to_string(i) +
                                       " and " + std::to_string(j) +
                                       " is not across their minimum image; the box is too small");

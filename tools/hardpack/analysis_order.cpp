@@ -9,7 +9,6 @@
 #include <string>
 
 #include "analysis/bond_order.hpp"
-#include "analysis/wall_profiles.hpp"
 #include "analysis_report.hpp"
 #include "voronoi/voronoi_neighbours.hpp"
 
@@ -51,12 +50,6 @@ double mean_of_finite(const std::vector<double>& values) {
   for (double v : values)
     if (std::isfinite(v)) sum += v, ++count;
   return count > 0 ? sum / count : std::nan("");
-}
-
-// A packing with walls is described on its inner region (--margin from every wall); a periodic one whole.
-std::vector<std::uint8_t> described_region(const AnalysisInput& input) {
-  if (input.packing.boundary.fully_periodic(input.packing.dimension)) return {};
-  return inner_region(input.packing, margin_length(input));
 }
 
 nlohmann::json steinhardt(const AnalysisInput& input, const WeightedNeighbourList& list, const std::string& name,

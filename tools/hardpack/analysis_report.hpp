@@ -134,11 +134,13 @@ SectionReport analyze_walls(const AnalysisInput& input);
 
 // The sections that assume a periodic box (their normalisations, images or programs): skipped,
 // saying so, for a packing with walls or a container.
-inline constexpr const char* periodic_only_sections[] = {"fabric", "radial", "voronoi", "triclinic",
-                                                         "eos",    "certify", "forces", "subsets"};
+inline constexpr const char* periodic_only_sections[] = {"fabric", "radial", "eos", "certify", "forces", "subsets"};
 
 // --margin as a length: options.margin mean diameters of the packing.
 double margin_length(const AnalysisInput& input);
+// The particles a section describes: a packing with walls on its inner region (--margin from every
+// wall, analysis/wall_profiles.hpp's inner_region), 1 per particle inside; a periodic one whole (empty).
+std::vector<std::uint8_t> described_region(const AnalysisInput& input);
 
 // Density histogram of the finite values on [lower, upper] in `bins` bins: {"edges", "density"}.
 nlohmann::json histogram_json(const std::vector<double>& values, double lower, double upper, std::size_t bins);

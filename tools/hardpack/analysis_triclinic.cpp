@@ -1,8 +1,11 @@
 // analyze, section "triclinic" (3D): the triclinic cells of the regular triangulation, classified by
 // their relaxed angles (degrees of freedom; Martin & Bordia Sec. VI), x_0 ... x_3 against the line
 // x_i = i/6, the distribution of the cells' angles, and x_i over a grid of angle tolerances for both
-// corner choices (the paper fixes neither).
+// corner choices (the paper fixes neither). With walls, the cells whose corner A lies in the inner
+// region (--margin from every wall).
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -36,11 +39,12 @@ constexpr std::array<double, 7> scan_tolerances{1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e
 constexpr std::size_t angle_bins = 181;
 constexpr double degree = std::numbers::pi / 180;
 
-TriclinicCellResult triclinic_cells(const AnalysisInput& input, const VoronoiResult& voronoi, Corners corners) {
+TriclinicCellResult triclinic_cells(const AnalysisInput& input, const VoronoiResult& voronoi, Corners corners,
+                                    const std::vector<std::uint8_t>& region) {
   TriclinicCells cells({.corners = corners,
                         .angle_tolerance = input.options.triclinic_tolerance,
                         .contact_tolerance = input.network.gap_tolerance});
-  return cells.compute(input.packing, voronoi);
+  return cells.compute(input.packing, voronoi, region);
 }
 
 // Total variation distance to the line, (1/2) sum |x_i - i/6|: the fraction of cells that would have
@@ -118,8 +122,9 @@ SectionReport analyze_triclinic(const AnalysisInput& input) {
   // tetrahedra have no corner touching all three others) falls back to all corners.
   using Choice = AnalyzeOptions::TriclinicCorners;
   const Choice choice = input.options.triclinic_corners;
-  const TriclinicCellResult contacts = triclinic_cells(input, voronoi, Corners::contacts);
-  const TriclinicCellResult all = triclinic_cells(input, voronoi, Corners::all);
+  const std::vector<std::uint8_t> region = described_region(input);
+  const TriclinicCellResult contacts = triclinic_cells(input, voronoi, Corners::contacts, region);
+  const TriclinicCellResult all = triclinic_cells(input, voronoi, Corners::all, region);
   Corners corners = choice == Choice::all ? Corners::all : Corners::contacts;
   std::string reason = choice == Choice::automatic ? "default: contact corners" : "--triclinic-corners";
   if (choice == Choice::automatic && contacts.fractions.cells == 0) {
@@ -155,6 +160,13 @@ SectionReport analyze_triclinic(const AnalysisInput& input) {
         {"contacts", angles_contacts},
         {"all", angles_all}}},
   };
+  if (!region.empty())
+    report.summary["cells_used"] = {
+        {"rule", "the corners A in the inner region: particles whose centre is at least --margin from every wall (the "
+                 "walls section's inner region); tetrahedra are those of the particles and their periodic images, "
+                 "none with a mirror image across a wall"},
+        {"margin_mean_diameters", input.options.margin},
+        {"particles", std::count(region.begin(), region.end(), 1)}};
   Table table("triclinic");
   table.add("degrees_of_freedom", as_doubles(degrees));
   table.add("count", as_doubles(std::vector<std::size_t>(fractions.count.begin(), fractions.count.end())));

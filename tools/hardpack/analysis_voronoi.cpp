@@ -6,12 +6,20 @@
 // volumes (Aste and Di Matteo 2008), the orientational free volume omega^s with its distribution
 // P_>(omega^s) (Song, Wang and Makse 2008) and beside it P_>(omega^r) of the Voronoi neighbours' pair
 // distances (Liu et al. 2015).
+//
+// With walls or a container the cells are bounded by them (voronoi/radical_voronoi.hpp) and the
+// statistics are over the cells of the inner region (--margin from every wall); the volume identity
+// holds over all cells when they tile the box (planar walls) and not with a container, whose cut
+// cells overhang it: then the overhang is reported instead.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "analysis_report.hpp"
+#include "core/geometry.hpp"
 #include "core/statistics.hpp"
 #include "voronoi/k_gamma_fit.hpp"
 #include "voronoi/orientational_free_volume.hpp"
@@ -47,10 +55,23 @@ std::pair<KGammaOptions, std::string> k_gamma_minimum(const AnalysisInput& input
   throw std::logic_error("unknown k-Gamma minimum");
 }
 
-json k_gamma_report(const AnalysisInput& input, const VoronoiResult& cells) {
+// The cells the statistics use: `region` as described_region gives it (empty: all).
+struct UsedCells {
+  const std::vector<std::uint8_t>& region;
+  bool operator()(std::size_t i) const { return region.empty() || region[i]; }
+  std::vector<double> of(const std::vector<double>& values) const {
+    if (region.empty()) return values;
+    std::vector<double> used;
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (region[i]) used.push_back(values[i]);
+    return used;
+  }
+};
+
+json k_gamma_report(const AnalysisInput& input, const VoronoiResult& cells, const UsedCells& used) {
   const auto [options, rule] = k_gamma_minimum(input);
   KGammaFit fitter(options);
-  const KGammaResult& fit = fitter.compute(input.packing, cells);
+  const KGammaResult& fit = fitter.compute(input.packing, cells, used.region);
   const bool finite = std::isfinite(fit.k);
   json out = {{"form", "f(W) = k^k/Gamma(k) (W - W_min)^(k-1) / (<W> - W_min)^k exp(-k (W - W_min)/(<W> - W_min))"},
               {"estimator", "method of moments: k = (<W> - W_min)^2 / var(W); k_error = sqrt(2 k (k + 1) / n)"},
@@ -67,7 +88,8 @@ json k_gamma_report(const AnalysisInput& input, const VoronoiResult& cells) {
     out["note"] = "k is infinite: every cell has the same volume (relative spread below 1e-12), as in a lattice";
     return out;
   }
-  const double largest = *std::max_element(cells.volume.begin(), cells.volume.end());
+  const std::vector<double> volumes = used.of(cells.volume);
+  const double largest = *std::max_element(volumes.begin(), volumes.end());
   std::vector<double> volume, density;
   for (std::size_t k = 0; k <= curve_points; ++k) {
     volume.push_back(fit.minimum_volume + (largest - fit.minimum_volume) * k / curve_points);
@@ -77,11 +99,11 @@ json k_gamma_report(const AnalysisInput& input, const VoronoiResult& cells) {
   return out;
 }
 
-json free_volume_report(const AnalysisInput& input, const VoronoiResult& cells, std::vector<double>& particle_means,
-                        std::vector<Table>& tables) {
+json free_volume_report(const AnalysisInput& input, const VoronoiResult& cells, const UsedCells& used,
+                        std::vector<double>& particle_means, std::vector<Table>& tables) {
   const int directions = input.options.free_volume_directions;
   OrientationalFreeVolume free_volume({.directions = directions, .seed = input.options.free_volume_seed});
-  const OrientationalFreeVolumeResult& result = free_volume.compute(input.packing, cells);
+  const OrientationalFreeVolumeResult& result = free_volume.compute(input.packing, cells, used.region);
   // Each particle's directions come from its own stream, so the particles' means are independent:
   // the standard error of the overall mean is that of the particles' means.
   const std::size_t n = input.packing.size();
@@ -96,7 +118,7 @@ json free_volume_report(const AnalysisInput& input, const VoronoiResult& cells, 
     particle_means[i] = sum / count;  // NaN when no direction had a boundary distance
     finite += static_cast<std::size_t>(count);
   }
-  const double standard_error = mean_and_standard_error(particle_means).standard_error;
+  const double standard_error = mean_and_standard_error(used.of(particle_means)).standard_error;
 
   Table curve("orientational_free_volume");
   curve.add("omega_s", result.omega);
@@ -110,12 +132,13 @@ json free_volume_report(const AnalysisInput& input, const VoronoiResult& cells, 
           {"mean", result.mean},
           {"standard_error", standard_error},
           // The sample mean estimates the particles' mean omega_i (the section's omega_mean).
-          {"omega_mean", mean_and_standard_error(cells.reduced_free_volume).mean},
+          {"omega_mean", mean_and_standard_error(used.of(cells.reduced_free_volume)).mean},
           {"P_greater", {{"omega_s", result.omega}, {"P", result.survival}}}};
 }
 
-json pair_free_volume_report(const AnalysisInput& input, const VoronoiResult& cells, std::vector<Table>& tables) {
-  const PairFreeVolumeResult result = pair_free_volume(input.packing, cells);
+json pair_free_volume_report(const AnalysisInput& input, const VoronoiResult& cells, const UsedCells& used,
+                             std::vector<Table>& tables) {
+  const PairFreeVolumeResult result = pair_free_volume(input.packing, cells, 201, used.region);
   Table curve("pair_free_volume");
   curve.add("omega_r", result.omega);
   curve.add("P_greater", result.survival);
@@ -128,28 +151,63 @@ json pair_free_volume_report(const AnalysisInput& input, const VoronoiResult& ce
           {"P_greater", {{"omega_r", result.omega}, {"P", result.survival}}}};
 }
 
+
+// The identity sum (W - V_g) / sum V_g = 1/phi - 1 where the cells tile the box; with a container the
+// cut cells' overhang instead.
+json volume_identity(const Packing& packing, const VoronoiResult& cells) {
+  const double omega_from_phi = 1 / packing.packing_fraction() - 1;
+  if (packing.boundary.container) {
+    const double container = packing.boundary.container_volume(packing.box);
+    return {{"identity", "not an identity with a container: each cell is cut by the container's tangent plane at the "
+                         "point nearest its particle (Voro++'s rule), so the cells cover the container and overhang it; "
+                         "the overhang is sum W - container volume"},
+            {"container_volume", container},
+            {"overhang", cells.total_volume - container},
+            {"relative_overhang", cells.total_volume / container - 1},
+            {"omega_volume_weighted", cells.mean_reduced_free_volume},
+            {"omega_from_phi", omega_from_phi}};
+  }
+  const bool periodic = packing.boundary.fully_periodic(packing.dimension);
+  return {{"identity", std::string(periodic ? "the cells tile the box" : "the cells, cut by the walls' planes, tile the box") +
+                           ", so sum (W - V_g) / sum V_g = 1/phi - 1 by construction: the difference measures the "
+                           "tessellation's volume round-off"},
+          {"omega_volume_weighted", cells.mean_reduced_free_volume},
+          {"omega_from_phi", omega_from_phi},
+          {"relative_difference", cells.mean_reduced_free_volume / omega_from_phi - 1}};
+}
+
 }  // namespace
 
 SectionReport analyze_voronoi(const AnalysisInput& input) {
   const Packing& packing = input.packing;
   const VoronoiResult& cells = tessellation(input);
   const std::size_t n = packing.size();
-  std::vector<double> faces(n);
-  std::size_t hidden = 0;
-  double total_faces = 0;
+  const std::vector<std::uint8_t> region = described_region(input);
+  const UsedCells used{region};
+  std::vector<double> faces(n);  // per particle, wall faces included
+  std::size_t hidden = 0, used_count = 0, touching_walls = 0;
+  double total_faces = 0, used_cell_volume = 0, used_particle_volume = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    faces[i] = cells.face_count(i);
+    faces[i] = cells.face_count(i) + cells.wall_face_count(i);
+    if (!used(i)) continue;
+    ++used_count;
     total_faces += faces[i];
     hidden += cells.volume[i] == 0;
+    touching_walls += cells.wall_face_count(i) > 0;
+    used_cell_volume += cells.volume[i];
+    used_particle_volume += ball_volume(packing.dimension, packing.radii[i]);
   }
-  const auto [lowest, highest] = std::minmax_element(cells.local_packing_fraction.begin(), cells.local_packing_fraction.end());
-  const auto [smallest_cell, largest_cell] = std::minmax_element(cells.volume.begin(), cells.volume.end());
-  const double omega_from_phi = 1 / packing.packing_fraction() - 1;
+  if (used_count == 0) throw SectionSkipped("the inner region holds no particle: lower --margin");
+  const std::vector<double> local_packing_fraction = used.of(cells.local_packing_fraction);
+  const std::vector<double> volume = used.of(cells.volume);
+  const std::vector<double> omega = used.of(cells.reduced_free_volume);
+  const auto [lowest, highest] = std::minmax_element(local_packing_fraction.begin(), local_packing_fraction.end());
+  const auto [smallest_cell, largest_cell] = std::minmax_element(volume.begin(), volume.end());
   const std::size_t bins = input.options.histogram_bins;
   double omega_low = INFINITY, omega_high = -INFINITY;  // over the finite omega_i (hidden particles: NaN)
-  for (double omega : cells.reduced_free_volume)
-    if (std::isfinite(omega)) omega_low = std::min(omega_low, omega), omega_high = std::max(omega_high, omega);
-  const auto [omega_mean, omega_error] = mean_and_standard_error(cells.reduced_free_volume);
+  for (double w : omega)
+    if (std::isfinite(w)) omega_low = std::min(omega_low, w), omega_high = std::max(omega_high, w);
+  const auto [omega_mean, omega_error] = mean_and_standard_error(omega);
 
   SectionReport report;
   report.summary = {
@@ -159,28 +217,35 @@ SectionReport analyze_voronoi(const AnalysisInput& input) {
       {"mean_cell_volume", cells.total_volume / n},
       {"omega_mean", omega_mean},
       {"omega_mean_error", omega_error},
-      {"omega_histogram", histogram_json(cells.reduced_free_volume, omega_low, omega_high, bins)},
-      {"volume_identity",
-       {{"identity", "the cells tile the box, so sum (W - V_g) / sum V_g = 1/phi - 1 by construction: the "
-                     "difference measures the tessellation's volume round-off"},
-        {"omega_volume_weighted", cells.mean_reduced_free_volume},
-        {"omega_from_phi", omega_from_phi},
-        {"relative_difference", cells.mean_reduced_free_volume / omega_from_phi - 1}}},
+      {"omega_histogram", histogram_json(omega, omega_low, omega_high, bins)},
+      {"volume_identity", volume_identity(packing, cells)},
       {"hidden_particles", hidden},
-      {"mean_faces", total_faces / n},
+      {"mean_faces", total_faces / used_count},
       {"local_packing_fraction_histogram",
-       histogram_json(cells.local_packing_fraction, std::isfinite(*lowest) ? *lowest : 0,
+       histogram_json(local_packing_fraction, std::isfinite(*lowest) ? *lowest : 0,
                       std::isfinite(*highest) ? *highest : 1, bins)},
-      {"cell_volume_histogram", histogram_json(cells.volume, *smallest_cell, *largest_cell, bins)},
+      {"cell_volume_histogram", histogram_json(volume, *smallest_cell, *largest_cell, bins)},
   };
+  if (!region.empty())
+    report.summary["cells_used"] = {
+        {"rule", "the cells of the particles whose centre is at least --margin from every wall (the walls section's "
+                 "inner region); omega, the histograms, hidden_particles, mean_faces (wall faces counted), the k-Gamma "
+                 "fit and the free volumes are over these cells; total_cell_volume, mean_cell_volume and "
+                 "volume_identity over all"},
+        {"margin_mean_diameters", input.options.margin},
+        {"margin", margin_length(input)},
+        {"cells", used_count},
+        {"cells_with_wall_faces", touching_walls},
+        {"packing_fraction", used_particle_volume / used_cell_volume},
+        {"packing_fraction_rule", "sum V_g / sum W over these cells"}};
   try {
-    report.summary["k_gamma_fit"] = k_gamma_report(input, cells);
+    report.summary["k_gamma_fit"] = k_gamma_report(input, cells, used);
   } catch (const std::invalid_argument& e) {  // fewer than two cells, or a given W_min above a cell
     report.skipped.push_back(e.what());
   }
   std::vector<double> omega_s_means;
-  report.summary["orientational_free_volume"] = free_volume_report(input, cells, omega_s_means, report.tables);
-  report.summary["pair_free_volume"] = pair_free_volume_report(input, cells, report.tables);
+  report.summary["orientational_free_volume"] = free_volume_report(input, cells, used, omega_s_means, report.tables);
+  report.summary["pair_free_volume"] = pair_free_volume_report(input, cells, used, report.tables);
 
   Table table("voronoi", true);
   table.add("cell_volume", cells.volume);
@@ -188,6 +253,7 @@ SectionReport analyze_voronoi(const AnalysisInput& input) {
   table.add("omega", cells.reduced_free_volume);
   table.add("faces", faces);
   table.add("omega_s_mean", std::move(omega_s_means));
+  if (!region.empty()) table.add("inner_region", as_doubles(region));
   report.tables.push_back(std::move(table));
   return report;
 }

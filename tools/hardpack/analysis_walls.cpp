@@ -35,6 +35,11 @@ Table profile_table(const std::string& name, const Profile& profile) {
 
 double margin_length(const AnalysisInput& input) { return input.options.margin * input.packing.mean_diameter(); }
 
+std::vector<std::uint8_t> described_region(const AnalysisInput& input) {
+  if (input.packing.boundary.fully_periodic(input.packing.dimension)) return {};
+  return inner_region(input.packing, margin_length(input));
+}
+
 SectionReport analyze_walls(const AnalysisInput& input) {
   const Packing& packing = input.packing;
   const ContactNetwork& network = input.network;

@@ -167,7 +167,7 @@ AnalyzeOptions parse(const Arguments& args) {
   line.option({.name = "--table-plot", .value = "SUMMARY.png", .help = "the table's scalars against phi (needs python3-matplotlib)",
                .set = store(o.table_plot_path)});
   line.option({.name = "--margin", .value = "M",
-               .help = "order, walls (packings with walls): the inner region, at least M mean diameters from every wall",
+               .help = "order, voronoi, triclinic, walls (packings with walls): the inner region, at least M mean diameters from every wall",
                .default_shown = shown(o.margin),
                .set = [&](const std::string& v) { o.margin = number_value(v, {0, unbounded}); }});
   line.option({.name = "--profile-bin", .value = "W", .help = "walls: bin width of the profiles, in mean diameters",
@@ -195,8 +195,9 @@ AnalyzeOptions parse(const Arguments& args) {
   for (const auto& [option, section] : section_options)
     if (line.given(option) && !selected(o, section))
       throw ValidationError(std::string(option) + ": does not apply: --only leaves out " + section);
-  if (line.given("--margin") && !selected(o, "order") && !selected(o, "walls"))
-    throw ValidationError("--margin: does not apply: --only leaves out order and walls");
+  if (line.given("--margin") && !selected(o, "order") && !selected(o, "walls") && !selected(o, "voronoi") &&
+      !selected(o, "triclinic"))
+    throw ValidationError("--margin: does not apply: --only leaves out order, walls, voronoi and triclinic");
   o.wall_options_given = line.given("--margin") || line.given("--profile-bin");
   return o;
 }
@@ -295,9 +296,7 @@ json analyze_packing(const AnalyzeOptions& options, const std::string& path, std
   const VoronoiResult* voronoi = nullptr;
   std::string tessellation_failure;
   const bool walled = !packing.boundary.fully_periodic(packing.dimension);
-  if (walled && tessellation_needed(options)) {
-    tessellation_failure = "the radical tessellation does not yet handle walls or containers";
-  } else if (tessellation_needed(options)) {
+  if (tessellation_needed(options)) {
     clock = std::chrono::steady_clock::now();
     try {
       voronoi = &tessellator.compute(packing);
