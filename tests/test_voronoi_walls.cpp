@@ -149,6 +149,19 @@ TEST_CASE("slab walled along z, periodic along x and y: cells equal Voro++'s and
   CHECK(c.total_volume == doctest::Approx(p.box_volume()).epsilon(1e-12));
 }
 
+TEST_CASE("a bed at the bottom of a tall box: cells reaching the lid equal Voro++'s") {
+  // A walled box's spheres, the box then made four times taller: the top spheres' cells reach the
+  // lid far above, so the certificate widens the images along each axis on its own (periodic along
+  // x and y; second case walled on every axis).
+  for (const std::array<bool, 3> periodic : {std::array<bool, 3>{true, true, false}, std::array<bool, 3>{false, false, false}}) {
+    const double side = std::cbrt(400 * mean_ball_volume_3d() / 0.3 / 0.5);
+    Packing p = random_bounded_packing(3, walled(periodic), {side, side, side / 2}, 400, 2.0, 26);
+    p.box[2] *= 4;
+    const Comparison c = compare_with_voropp(p);
+    CHECK(c.total_volume == doctest::Approx(p.box_volume()).epsilon(1e-12));
+  }
+}
+
 TEST_CASE("cylinder, periodic along its axis: cells cut by tangent planes equal Voro++'s") {
   // pi R^2 (3R) = n <v> / phi.
   const double radius = std::cbrt(600 * mean_ball_volume_3d() / 0.3 / (3 * std::numbers::pi));

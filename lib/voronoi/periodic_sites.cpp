@@ -43,14 +43,47 @@ std::vector<AxisImage> mirror_images(double x, double length, double skin, int a
   return images;
 }
 
+// The distance from coordinate x to the coordinates sites can have along non-periodic axis k: the
+// particles' range [lo, hi] and its nearest mirror images [-hi, -lo] and [2L - hi, 2L - lo] (for x in
+// [0, L] the others are farther); x outside [0, L] (round-off on a cell vertex) is clamped and the
+// clamp subtracted, which keeps the bound conservative.
+double distance_to_site_coordinates(const PeriodicSites& sites, int k, double x) {
+  const double length = sites.box[k], lo = sites.low[k], hi = sites.high[k];
+  const double clamped = std::clamp(x, 0.0, length);
+  const auto gap = [&](double a, double b) { return std::max({0.0, a - clamped, clamped - b}); };
+  const double nearest = std::min({gap(lo, hi), gap(-hi, -lo), gap(2 * length - hi, 2 * length - lo)});
+  return std::max(0.0, nearest - std::abs(x - clamped));
+}
+
 }  // namespace
 
-PeriodicSites make_periodic_sites(const Packing& packing, double skin) {
+void widen_skin_needed(const PeriodicSites& sites, const double* centre, double power, Skin& needed) {
+  // Round-off allowance on the certificate, relative to the distances involved.
+  constexpr double margin = 1e-9;
+  const int d = sites.dimension;
+  std::array<double, 3> squared_gap{};  // d_k^2
+  double total_squared_gap = 0;
+  for (int k = 0; k < d; ++k) {
+    if (sites.periodic[k]) continue;
+    const double gap = distance_to_site_coordinates(sites, k, centre[k]);
+    squared_gap[k] = gap * gap;
+    total_squared_gap += squared_gap[k];
+  }
+  for (int j = 0; j < d; ++j) {
+    const double depth = std::min(centre[j], sites.box[j] - centre[j]);
+    const double others = total_squared_gap - squared_gap[j];
+    const double reach = std::sqrt(std::max(0.0, power + sites.max_weight - others));
+    needed[j] = std::max(needed[j], reach * (1 + margin) + margin * sites.largest_box - depth);
+  }
+}
+
+PeriodicSites make_periodic_sites(const Packing& packing, const Skin& skin) {
   const int d = packing.dimension;
   const Boundary& boundary = packing.boundary;
   PeriodicSites sites;
   sites.dimension = d;
   sites.box = packing.box;
+  sites.periodic = boundary.periodic;
   sites.skin = skin;
   sites.particles = packing.size();
 
@@ -72,8 +105,8 @@ PeriodicSites make_periodic_sites(const Packing& packing, double skin) {
   for (std::uint32_t i = 0; i < packing.size(); ++i) {
     std::array<std::vector<AxisImage>, 3> images{std::vector{unused}, std::vector{unused}, std::vector{unused}};
     for (int k = 0; k < d; ++k)
-      images[k] = boundary.periodic[k] ? periodic_images(wrapped[i][k], packing.box[k], skin)
-                                       : mirror_images(wrapped[i][k], packing.box[k], skin, k);
+      images[k] = boundary.periodic[k] ? periodic_images(wrapped[i][k], packing.box[k], skin[k])
+                                       : mirror_images(wrapped[i][k], packing.box[k], skin[k], k);
     for (const AxisImage& x : images[0])
       for (const AxisImage& y : images[1])
         for (const AxisImage& z : images[2]) {
@@ -87,6 +120,13 @@ PeriodicSites make_periodic_sites(const Packing& packing, double skin) {
           }
           add_site(i, image, wall);
         }
+  }
+  for (int k = 0; k < d; ++k) {
+    if (boundary.periodic[k] || packing.size() == 0) continue;
+    const auto [lowest, highest] = std::minmax_element(wrapped.begin(), wrapped.end(),
+                                                       [k](const auto& a, const auto& b) { return a[k] < b[k]; });
+    sites.low[k] = (*lowest)[k];
+    sites.high[k] = (*highest)[k];
   }
   if (boundary.container) {
     sites.cuts.reserve(packing.size());

@@ -8,8 +8,9 @@
 // cells of the particles are their power cells cut by the box's planes. Every non-periodic axis is
 // mirrored, the axes a container bounds included: the box's planes there bound cells only outside the
 // container (see container_cut.hpp). The non-periodic power diagram of these sites has the right cell
-// for every particle once the skin is thick enough; skin_needed() says how thick.
+// for every particle once the skin is thick enough; widen_skin_needed() says how thick, per axis.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -20,10 +21,17 @@
 
 namespace hardpack::voronoi_detail {
 
+// Per axis (the first `dimension` entries used): the sites are those inside [-skin_a, L_a + skin_a).
+using Skin = std::array<double, 3>;
+
 struct PeriodicSites {
   int dimension = 3;
   std::vector<double> box;
-  double skin = 0;                      // the sites are those inside [-skin, L + skin) on every axis
+  std::array<bool, 3> periodic{true, true, true};
+  Skin skin{};
+  // Along each non-periodic axis, the particles' lowest and highest coordinate: every site's coordinate
+  // there lies in this range or one of its mirror images.
+  std::array<double, 3> low{}, high{};
   std::size_t particles = 0;            // sites [0, particles) are the particles themselves, in order
   std::vector<double> coordinates;      // size() * dimension, site-major
   std::vector<double> weights;          // r^2 of the site's particle
@@ -43,19 +51,17 @@ struct PeriodicSites {
 
 // Positions are wrapped along the periodic axes; along the others they must lie strictly inside the
 // box (the caller checks).
-PeriodicSites make_periodic_sites(const Packing& packing, double skin);
+PeriodicSites make_periodic_sites(const Packing& packing, const Skin& skin);
 
-// The skin from which a vertex of the diagram, at `centre` with power `power` (squared orthosphere
-// radius |c - p|^2 - w, equal for all its sites), can no longer be cut off by a site left out: every
-// site left out lies outside the widened box and has weight <= max_weight, so it cannot conflict with
-// the vertex once its distance to the vertex is at least sqrt(power + max_weight).
-inline double skin_needed(const PeriodicSites& sites, const double* centre, double power) {
-  // Round-off allowance on the certificate, relative to the distances involved.
-  constexpr double margin = 1e-9;
-  double depth = centre[0];  // distance from the centre to the outside of the box
-  for (int k = 0; k < sites.dimension; ++k) depth = std::min({depth, centre[k], sites.box[k] - centre[k]});
-  const double reach = std::sqrt(std::max(0.0, power + sites.max_weight));
-  return reach * (1 + margin) + margin * sites.largest_box - depth;
-}
+// Raises `needed`, per axis, to the skin from which a vertex of the diagram, at `centre` with power
+// `power` (squared orthosphere radius |c - p|^2 - w, equal for all its sites), can no longer be cut off
+// by a site left out. Such a site has weight <= max_weight, so it cannot conflict with the vertex once
+// its squared distance to it is at least reach^2 = power + max_weight. A site left out along axis j lies
+// beyond the widened box there, at least skin_j + depth_j from the centre along j (depth_j: the centre's
+// distance to the nearer of the box's planes), and along every other axis k at least the centre's
+// distance d_k to the coordinates sites can have there (0 along a periodic axis; along a non-periodic
+// one the particles' range and its mirror images): the vertex is safe once
+// skin_j >= sqrt(reach^2 - sum_{k != j} d_k^2) - depth_j. (Without walls every d_k is 0.)
+void widen_skin_needed(const PeriodicSites& sites, const double* centre, double power, Skin& needed);
 
 }  // namespace hardpack::voronoi_detail

@@ -26,10 +26,17 @@ struct PowerCells {
   // separation is then that of a mirror image across the cut plane, 2 delta n.
   std::vector<std::int8_t> face_walls;
   std::vector<DelaunayTetrahedron> tetrahedra;  // 3D, when options.tetrahedra: each periodic one once
-  // The smallest skin that certifies every diagram vertex on a particle's cell (see skin_needed());
-  // +inf when a particle's cell is unbounded. The cells are right when this is <= sites.skin.
-  double skin_needed = 0;
+  // Per axis, the smallest skin that certifies every diagram vertex on a particle's cell (see
+  // widen_skin_needed()); +inf when a particle's cell is unbounded. The cells are right when
+  // certified(skin_needed, sites).
+  Skin skin_needed{};
 };
+
+inline bool certified(const Skin& needed, const PeriodicSites& sites) {
+  for (int k = 0; k < sites.dimension; ++k)
+    if (needed[k] > sites.skin[k]) return false;
+  return true;
+}
 
 PowerCells power_cells_2d(const PeriodicSites& sites, const VoronoiOptions& options);
 PowerCells power_cells_3d(const PeriodicSites& sites, const VoronoiOptions& options);

@@ -77,16 +77,16 @@ PowerCells power_cells(const PeriodicSites& sites) {
       continue;
     }
     if (triangulation.is_infinite(f)) {
-      cells.skin_needed = std::numeric_limits<double>::infinity();
+      cells.skin_needed.fill(std::numeric_limits<double>::infinity());
       return cells;
     }
     const auto dual = triangulation.weighted_circumcenter(f);
     f->info() = Point(rounded(dual.x()), rounded(dual.y()));
     const auto& corner = f->vertex(0)->point();
     const double power = (f->info() - position(corner)).squaredNorm() - CGAL::to_double(corner.weight());
-    cells.skin_needed = std::max(cells.skin_needed, skin_needed(sites, f->info().data(), power));
+    widen_skin_needed(sites, f->info().data(), power, cells.skin_needed);
   }
-  if (cells.skin_needed > sites.skin) return cells;
+  if (!certified(cells.skin_needed, sites)) return cells;
 
   cells.faces.reserve(7 * n);  // 6 edges per cell on average
   cells.face_separations.reserve(14 * n);

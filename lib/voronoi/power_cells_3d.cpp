@@ -157,7 +157,7 @@ PowerCells power_cells(const PeriodicSites& sites, bool with_tetrahedra) {
   triangulation.incident_cells(triangulation.infinite_vertex(), std::back_inserter(star));
   for (const auto& c : star) {
     if (on_particle(c)) {
-      cells.skin_needed = std::numeric_limits<double>::infinity();
+      cells.skin_needed.fill(std::numeric_limits<double>::infinity());
       return cells;
     }
   }
@@ -172,9 +172,9 @@ PowerCells power_cells(const PeriodicSites& sites, bool with_tetrahedra) {
     c->info() = Point(rounded(dual.x()), rounded(dual.y()), rounded(dual.z()));
     const auto& corner = c->vertex(0)->point();
     const double power = (c->info() - position(corner)).squaredNorm() - CGAL::to_double(corner.weight());
-    cells.skin_needed = std::max(cells.skin_needed, skin_needed(sites, c->info().data(), power));
+    widen_skin_needed(sites, c->info().data(), power, cells.skin_needed);
   }
-  if (cells.skin_needed > sites.skin) return cells;
+  if (!certified(cells.skin_needed, sites)) return cells;
   if (with_tetrahedra) cells.tetrahedra = periodic_tetrahedra(triangulation, sites);
 
   // Each Delaunay edge (i, j) is dual to the face of i's cell on the radical plane of i and j, whose

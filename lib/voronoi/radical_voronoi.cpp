@@ -54,16 +54,36 @@ PowerCells certified_power_cells(const Packing& packing, const VoronoiOptions& o
   const double largest_box = *std::max_element(packing.box.begin(), packing.box.end());
   // First guess: enough for random packings down to phi 0.33 (which need about 1.3 spacings plus a
   // radius), so that a retry is rare there.
-  double skin = 1.5 * spacing + largest_radius;
+  voronoi_detail::Skin skin{};
+  for (int k = 0; k < d; ++k) skin[k] = 1.5 * spacing + largest_radius;
+  // A periodic box keeps one skin for every axis; with walls each axis widens on its own (a tall
+  // empty box above a deposited bed needs mirror images far along its height only).
+  const bool same_skin = packing.boundary.fully_periodic(d);
   for (;;) {
     const auto sites = voronoi_detail::make_periodic_sites(packing, skin);
     PowerCells cells = d == 2 ? voronoi_detail::power_cells_2d(sites, options)
                               : voronoi_detail::power_cells_3d(sites, options);
-    if (cells.skin_needed <= skin) return cells;
+    if (voronoi_detail::certified(cells.skin_needed, sites)) return cells;
     // A periodic diagram's cells are bounded by a few box lengths at most: far beyond that, something
     // is wrong with the input rather than the skin.
-    if (skin > 16 * largest_box) throw std::runtime_error("RadicalVoronoi: cells could not be certified");
-    skin = std::isfinite(cells.skin_needed) ? std::max(1.5 * skin, 1.1 * cells.skin_needed) : 2 * skin;
+    if (*std::max_element(skin.begin(), skin.end()) > 16 * largest_box)
+      throw std::runtime_error("RadicalVoronoi: cells could not be certified");
+    if (same_skin) {
+      const double needed = *std::max_element(cells.skin_needed.begin(), cells.skin_needed.begin() + d);
+      const double next = std::isfinite(needed) ? std::max(1.5 * skin[0], 1.1 * needed) : 2 * skin[0];
+      for (int k = 0; k < d; ++k) skin[k] = next;
+    } else if (!std::isfinite(cells.skin_needed[0])) {
+      // An unbounded cell: first every particle's mirror images across both planes of each walled
+      // axis (a skin of L there), which bound every cell along it; then more periodic images.
+      bool widened = false;
+      for (int k = 0; k < d; ++k)
+        if (!packing.boundary.periodic[k] && skin[k] < packing.box[k]) skin[k] = packing.box[k], widened = true;
+      if (!widened)
+        for (int k = 0; k < d; ++k) skin[k] *= 2;
+    } else {
+      for (int k = 0; k < d; ++k)
+        if (cells.skin_needed[k] > skin[k]) skin[k] = std::max(1.5 * skin[k], 1.1 * cells.skin_needed[k]);
+    }
   }
 }
 
