@@ -83,3 +83,49 @@ TEST_CASE("generate: SIGINT during the soft onset exits 130 at once, nothing wri
   CHECK(child.errors().find("interrupted during the soft jamming onset") != std::string::npos);
   CHECK_FALSE(fs::exists(output));
 }
+
+TEST_CASE("generate: soft protocol in a walled 2D box, and a pile under gravity on its floor") {
+  const hardpack::testing::TemporaryDirectory dir("hardpack-soft-test");
+  const fs::path output = dir / "packing.json";
+  std::string errors;
+  SUBCASE("onset between walls") {
+    const int status = run_cli(dir, R"({"dimension": 2, "seed": 4, "particles": {"count": 60,
+        "distribution": {"type": "bidisperse", "ratio": 1.4}}, "box": {"periodic": false}, "protocol": {"type": "soft"}})",
+                               output, errors);
+    INFO(errors);
+    REQUIRE(status == 0);
+    const json document = json::parse(hardpack::testing::read_text(output));
+    const json& onset = document.at("metrics").at("soft_onset");
+    MESSAGE(onset.dump());
+    const json& walls = onset.at("wall_pressures");
+    CHECK(walls.size() == 4);
+    // A static packing: P d V = sum_a L_a F_a, the virial pressure is the mean wall pressure.
+    const double mean_wall = (walls.at("x_low").get<double>() + walls.at("y_low").get<double>()) / 2;
+    CHECK(onset.at("pressure").get<double>() == doctest::Approx(mean_wall).epsilon(1e-7));
+    CHECK(document.at("box").at("periodic") == json::array({false, false}));
+  }
+  SUBCASE("settled under gravity") {
+    const int status = run_cli(dir, R"({"dimension": 2, "seed": 4, "particles": {"count": 30},
+        "box": {"periodic": [true, false], "lengths": [6, 12]}, "protocol": {"type": "soft", "gravity": 0.01}})",
+                               output, errors);
+    INFO(errors);
+    REQUIRE(status == 0);
+    const json document = json::parse(hardpack::testing::read_text(output));
+    const json& settled = document.at("metrics").at("soft_settled");
+    MESSAGE(settled.dump());
+    // The floor carries the weight 30 g over its length 6 (in <sigma> = 1).
+    CHECK(settled.at("wall_pressures").at("y_low").get<double>() == doctest::Approx(30 * 0.01 / 6).epsilon(1e-9));
+    CHECK(settled.at("wall_pressures").at("y_high").get<double>() == 0);
+  }
+}
+
+TEST_CASE("generate: soft gravity along a periodic axis exits with status 2 naming protocol.gravity") {
+  const hardpack::testing::TemporaryDirectory dir("hardpack-soft-test");
+  const fs::path output = dir / "packing.json";
+  std::string errors;
+  const int status = run_cli(dir, R"({"dimension": 2, "particles": {"count": 30}, "box": {"periodic": [false, true]},
+      "protocol": {"type": "soft", "gravity": 0.01}})", output, errors);
+  CHECK(status == 2);
+  CHECK(errors.find("protocol.gravity: acts along -y, which must be walled") != std::string::npos);
+  CHECK_FALSE(fs::exists(output));
+}

@@ -89,6 +89,18 @@ WallContacts Boundary::wall_contacts(std::span<const double> box, const double* 
   return contacts;
 }
 
+double Boundary::wall_area(std::span<const double> box, int wall) const {
+  if (wall == container_wall) {
+    const double r = container->radius;
+    if (container->shape == Container::Shape::cylinder) return 2 * std::numbers::pi * r * box[container->axis];
+    return box.size() == 2 ? 2 * std::numbers::pi * r : 4 * std::numbers::pi * r * r;
+  }
+  double area = 1;
+  for (std::size_t a = 0; a < box.size(); ++a)
+    if (static_cast<int>(a) != wall / 2) area *= box[a];
+  return area;
+}
+
 double Boundary::container_volume(std::span<const double> box) const {
   if (!container) {
     double volume = 1;

@@ -82,6 +82,10 @@ struct Boundary {
   // The volume available to the particles: the box volume, or the container's (pi R^2 L_axis for a
   // cylinder, 4/3 pi R^3 for a sphere, pi R^2 for a disk). The packing fraction's denominator.
   double container_volume(std::span<const double> box) const;
+  // The area of wall `wall` (a wall id): a plane of axis a, the product of the other box lengths (in
+  // 2D the other length); the container, 2 pi R L_axis for a cylinder, 4 pi R^2 for a sphere, 2 pi R
+  // for a disk. Force per area on a wall is its pressure.
+  double wall_area(std::span<const double> box, int wall) const;
   // Separation s (dimension values, in place) folded to its minimum image along the periodic axes
   // only; along a walled axis it is left as it is. Inline: the pair searches call it per pair.
   void minimum_image(std::span<const double> box, double* separation) const {

@@ -59,14 +59,20 @@ PackingRun soft_run(const Scene& scene, const ProtocolHooks& hooks) {
   PackingRun run{.result = run_soft(scene, hooks.trial.value_or(0), progress)};
   const SoftResult& result = std::get<SoftResult>(run.result);
   run.jams = false;
-  run.metrics = {{"soft_onset",
-                  {{"unjammed_packing_fraction", result.unjammed_packing_fraction},
-                   {"jammed_packing_fraction", result.jammed_packing_fraction},
-                   {"energy_per_particle", result.energy_per_particle},
-                   {"within_energy_window", result.within_energy_window},
-                   {"pressure", result.pressure},
-                   {"minimisations", result.minimisations},
-                   {"fire_iterations", result.iterations}}}};
+  nlohmann::json soft = {{"energy_per_particle", result.energy_per_particle},
+                         {"pressure", result.pressure},
+                         {"fire_iterations", result.iterations}};
+  if (result.settled_under_gravity) {
+    soft["packing_fraction"] = result.jammed_packing_fraction;
+    soft["gravitational_energy_per_particle"] = result.gravitational_energy_per_particle;
+  } else {
+    soft["unjammed_packing_fraction"] = result.unjammed_packing_fraction;
+    soft["jammed_packing_fraction"] = result.jammed_packing_fraction;
+    soft["within_energy_window"] = result.within_energy_window;
+    soft["minimisations"] = result.minimisations;
+  }
+  if (!result.wall_pressures.empty()) soft["wall_pressures"] = result.wall_pressures;
+  run.metrics = {{result.settled_under_gravity ? "soft_settled" : "soft_onset", std::move(soft)}};
   run.timings["soft_seconds"] = result.seconds;
   return run;
 }
@@ -113,7 +119,8 @@ const LsCheckpoint* PackingRun::checkpoint() const {
 PackingRun make_packing(const Scene& scene, const ProtocolHooks& hooks) {
   // ls and nve read walls and containers, but their engine does not run them yet: never run such a
   // scene as periodic.
-  if (scene.protocol != Scene::ProtocolKind::deposition && !scene.boundary.fully_periodic(scene.dimension))
+  if (scene.protocol != Scene::ProtocolKind::deposition && scene.protocol != Scene::ProtocolKind::soft &&
+      !scene.boundary.fully_periodic(scene.dimension))
     throw ValidationError(std::string(scene.boundary.container ? "container" : "box.periodic") +
                           ": walls and containers are not yet supported by the " +
                           std::string(scene_names::name_of(scene.protocol, scene_names::protocols)) +

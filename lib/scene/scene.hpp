@@ -112,6 +112,10 @@ struct SoftProtocol {
   double initial_step = 1e-3;             // relative packing-fraction step of the bracket search
   double force_tolerance = 1e-14;         // FIRE stop, in epsilon / <sigma>
   std::uint64_t max_iterations = 10000000;  // FIRE iterations per minimisation
+  // > 0: a force g on every particle along minus the last axis, which must be walled (equal masses, as
+  // the deposition's gravity), in epsilon / initial mean diameter; the run is one minimisation at
+  // initial_packing_fraction (no onset: the elastic energy never vanishes). 0: none.
+  double gravity = 0.0;
   std::optional<SoftSeries> series;
 };
 

@@ -232,7 +232,7 @@ SoftSeries read_series(const ObjectReader& reader) {
 
 SoftProtocol read_soft(const ObjectReader& reader) {
   reader.allow_only({"type", "initial_packing_fraction", "potential", "energy_threshold", "initial_step",
-                     "force_tolerance", "max_iterations", "series"});
+                     "force_tolerance", "max_iterations", "gravity", "series"});
   SoftProtocol soft;
   soft.initial_packing_fraction =
       reader.number("initial_packing_fraction", {.low = 0, .high = 1, .high_open = true}).value_or(soft.initial_packing_fraction);
@@ -244,7 +244,13 @@ SoftProtocol read_soft(const ObjectReader& reader) {
   soft.initial_step = reader.number("initial_step", open_interval(0, 1)).value_or(soft.initial_step);
   soft.force_tolerance = reader.number("force_tolerance", above(0)).value_or(soft.force_tolerance);
   soft.max_iterations = reader.integer("max_iterations", 1).value_or(soft.max_iterations);
-  if (reader.find("series")) soft.series = read_series(reader.object("series"));
+  soft.gravity = reader.number("gravity", above(0)).value_or(soft.gravity);
+  if (reader.find("series")) {
+    if (soft.gravity > 0)
+      throw ValidationError(reader.path_of("series") + ": a series compresses above the jamming onset, which is not "
+                                                       "defined under gravity (protocol.gravity)");
+    soft.series = read_series(reader.object("series"));
+  }
   return soft;
 }
 
@@ -326,7 +332,7 @@ double max_start_packing_fraction(const Scene& scene) {
 
 // What the box and the container imply for the start: the packing fraction set once (by the
 // protocol, or by box.lengths or a sphere container), within the protocol's range and, with walls,
-// what random insertion reaches; walls only for the event-driven protocols; a container or a
+// what random insertion reaches; walls for the event-driven and soft protocols; a container or a
 // walled axis wider than the largest particle.
 // A deposition falls along minus the last axis onto its floor: that axis walled, the box given by
 // box.lengths, and a container only a cylinder along that axis (a falling periodic column never settles).
@@ -349,7 +355,7 @@ void check_initial_packing_fraction(const ObjectReader& root, const Scene& scene
   if (scene.protocol == Scene::ProtocolKind::deposition) check_deposition_box(scene);
   const bool walled = !scene.boundary.fully_periodic(scene.dimension);
   const std::string box_key = scene.lengths.empty() ? "container.radius" : "box.lengths";
-  if (walled && (scene.protocol == Scene::ProtocolKind::mc || scene.protocol == Scene::ProtocolKind::soft))
+  if (walled && scene.protocol == Scene::ProtocolKind::mc)
     throw ValidationError(std::string(scene.boundary.container ? "container" : "box.periodic") + ": the " +
                           std::string(scene_names::name_of(scene.protocol, scene_names::protocols)) +
                           " protocol runs in periodic boxes only; walls and containers are for the event-driven "
@@ -366,7 +372,11 @@ void check_initial_packing_fraction(const ObjectReader& root, const Scene& scene
   const double phi = box_packing_fraction(scene);
   const std::string phi_key =
       packing_fraction_follows_from_box(scene) ? box_key : std::string("protocol.") + (given ? given : "initial_packing_fraction");
-  const double highest = walled ? std::min(max_start_packing_fraction(scene), max_insertion_packing_fraction(scene.dimension))
+  if (scene.protocol == Scene::ProtocolKind::soft && scene.soft.gravity > 0 && scene.boundary.periodic[scene.dimension - 1])
+    throw ValidationError(std::string("protocol.gravity: acts along -") + "xyz"[scene.dimension - 1] +
+                          ", which must be walled (box.periodic; a periodic column under gravity has no floor)");
+  // Soft spheres start from random centres, overlaps allowed: no insertion limit.
+  const double highest = walled && scene.protocol != Scene::ProtocolKind::soft ? std::min(max_start_packing_fraction(scene), max_insertion_packing_fraction(scene.dimension))
                                 : max_start_packing_fraction(scene);
   if (!(phi <= highest))
     throw ValidationError(phi_key + ": the initial packing fraction would be " + format_bound(phi) + ", above " +

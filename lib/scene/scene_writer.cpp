@@ -87,6 +87,7 @@ json protocol_to_json(const Scene& scene) {
       out["initial_step"] = soft.initial_step;
       out["force_tolerance"] = soft.force_tolerance;
       out["max_iterations"] = soft.max_iterations;
+      if (soft.gravity > 0) out["gravity"] = soft.gravity;
       if (const auto& series = soft.series) {
         out["series"] = series->kind == SoftSeries::Kind::excess_packing_fractions
                             ? json{{"dphi", {{"first", series->first}, {"last", series->last}, {"per_decade", series->per_decade}}}}

@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "analysis/contact_network.hpp"
+#include "analysis/pair_search.hpp"
 #include "core/cpu_time.hpp"
 #include "core/memory_limit.hpp"
 #include "soft/soft_system.hpp"
@@ -37,6 +38,8 @@ void check_dynamical_matrix_size(const Packing& packing, const char* caller) {
 Eigen::MatrixXd dynamical_matrix(const Packing& packing, const SoftPotential& potential,
                                  const std::vector<std::uint8_t>& removed) {
   check_dynamical_matrix_size(packing, "dynamical matrix");
+  // The matrix holds the pair terms only: a wall's stiffness is not in it yet.
+  check_periodic_packing(packing, "dynamical matrix");
   if (!removed.empty() && removed.size() != packing.size())
     throw std::invalid_argument("dynamical matrix: " + std::to_string(removed.size()) + " removal flags for " +
                                 std::to_string(packing.size()) + " particles");

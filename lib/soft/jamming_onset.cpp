@@ -63,6 +63,9 @@ JammingOnset find_jamming_onset(const Packing& start, const SoftPotential& poten
     throw std::invalid_argument("jamming onset: initial_step must be in (0, 1)");
   if (!(options.relative_bracket > 0) || options.max_minimisations < 2)
     throw std::invalid_argument("jamming onset: relative_bracket must be > 0 and max_minimisations >= 2");
+  if (options.minimisation.gravity > 0)
+    throw std::invalid_argument("jamming onset: not defined under gravity (the elastic energy never vanishes: the particles "
+                                "rest on the floor)");
   const double started = thread_cpu_seconds();
   SoftMinimisationOptions minimisation = options.minimisation;
   minimisation.energy_floor_per_particle = options.energy_threshold;
@@ -149,6 +152,7 @@ JammingOnset find_jamming_onset(const Packing& start, const SoftPotential& poten
   onset.jammed_packing_fraction = high;
   onset.energy_per_particle = jammed_step.minimisation.energy_per_particle;
   onset.pressure = jammed_step.minimisation.pressure;
+  onset.wall_pressures = jammed_step.minimisation.wall_pressures;
   onset.within_energy_window = onset.energy_per_particle < 2 * options.energy_threshold;
   ContactNetworkOptions overlapping;
   overlapping.gap_tolerance = 0;

@@ -15,8 +15,10 @@
 //      relative_bracket phi.
 //   4. Probe below: minimise the jammed end at twice its distance to the secant's phi_J (E = 0); it
 //      usually unjams and becomes the bracket's lower end (else it is the new jammed end).
-// Every change of packing fraction scales the radii at a fixed box (positions stay). The result is
+// Every change of packing fraction scales the radii at a fixed box, walls and container (positions
+// stay; the packing fraction's volume is Boundary::container_volume). The result is
 // the last jammed state: the packing just above phi_J, its overlapping pairs and the bracket.
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -47,6 +49,7 @@ struct JammingOnset {
   double jammed_packing_fraction = 0;   // ... jammed here (packing's phi)
   double energy_per_particle = 0;       // of packing, in epsilon
   double pressure = 0;                  // of packing
+  std::array<double, container_wall + 1> wall_pressures{};  // of packing (SoftMinimisation::wall_pressures)
   // The jammed end's V/N is below twice the threshold (O'Hern et al.'s window). False when the
   // bracket closed first: the state jumps from a finite energy to zero within relative_bracket (its
   // minimum disappears on decompression), a jammed packing but not one at its onset.
@@ -60,7 +63,7 @@ struct JammingOnset {
 // Scales every radius by one factor so that the packing fraction becomes phi (> 0).
 void set_packing_fraction(Packing& packing, double phi);
 
-// Throws std::invalid_argument for bad options (naming them), std::runtime_error when a minimisation
+// Throws std::invalid_argument for bad options (naming them; gravity is refused), std::runtime_error when a minimisation
 // stops short of both the force tolerance and the energy floor (naming the packing fraction, the
 // outcome and the force reached) or the minimisations run out before a bracket is found; Interrupted.
 JammingOnset find_jamming_onset(const Packing& start, const SoftPotential& potential,

@@ -21,14 +21,16 @@ SoftMinimisation minimise_soft(Packing& packing, const SoftPotential& potential,
         "soft minimisation: force_tolerance, skin and max_displacement must be > 0, stable_fraction in (0, 1), "
         "energy_floor >= 0");
   if (packing.size() == 0) throw std::invalid_argument("soft minimisation: the packing has no particles");
+  if (options.gravity > 0 && options.energy_floor_per_particle > 0)
+    throw std::invalid_argument("soft minimisation: an energy floor (the onset's unjammed test) does not apply with gravity");
   const double mean_diameter = packing.mean_diameter();
   const double force_unit = potential.epsilon / mean_diameter;
 
-  SoftSystem system(packing, potential, options.skin * mean_diameter);
+  SoftSystem system(packing, potential, options.skin * mean_diameter, options.gravity);
   SoftEvaluation last;
   const EnergyAndForces energy_and_forces = [&](const std::vector<double>& x, std::vector<double>& forces) {
     last = system.evaluate(x, forces);
-    return last.energy;
+    return last.energy + last.gravitational_energy;
   };
   std::vector<double> x = packing.positions;
   // Semi-implicit Euler is stable for dt < 2 / omega_max: dt_max is a fraction of that, omega_max^2
@@ -45,13 +47,19 @@ SoftMinimisation minimise_soft(Packing& packing, const SoftPotential& potential,
     settings.energy_floor = options.energy_floor_per_particle * static_cast<double>(packing.size());
 
   const FireResult fire = fire_minimise(x, packing.dimension, energy_and_forces, settings, on_step);
-  for (std::size_t k = 0; k < x.size(); ++k) packing.positions[k] = wrap_into_box(x[k], packing.box[k % packing.dimension]);
+  packing.positions = x;
+  for (std::size_t i = 0; i < packing.size(); ++i) packing.boundary.wrap(packing.box, &packing.positions[i * packing.dimension]);
 
   SoftMinimisation result;
   result.outcome = fire.outcome;
   result.iterations = fire.iterations;
-  result.energy_per_particle = fire.energy / static_cast<double>(packing.size());
+  const double n = static_cast<double>(packing.size());
+  result.energy_per_particle = last.energy / n;
+  result.gravitational_energy_per_particle = last.gravitational_energy / n;
   result.pressure = system.pressure(last);
+  result.wall_forces = last.wall_forces;
+  result.wall_pressures = system.wall_pressures(last);
+  result.wall_contacts = last.wall_contacts;
   result.max_force = fire.max_force / force_unit;
   result.overlapping_pairs = last.overlapping_pairs;
   result.list_builds = system.list_builds();

@@ -10,12 +10,23 @@
 
 namespace hardpack::soft {
 
-SoftSystem::SoftSystem(const Packing& packing, const SoftPotential& potential, double skin)
-    : packing_(packing), potential_(potential), skin_(skin) {
-  check_periodic_packing(packing, "soft-sphere system");
+SoftSystem::SoftSystem(const Packing& packing, const SoftPotential& potential, double skin, double gravity)
+    : packing_(packing), potential_(potential), skin_(skin), gravity_(gravity) {
+  check_packing_arrays(packing, "soft-sphere system");
+  check_boundary(packing.boundary, packing.box);
   check_soft_potential(potential);
   if (!(skin > 0) || !std::isfinite(skin))
     throw std::invalid_argument("soft-sphere system: the Verlet skin must be finite and > 0, got " + std::to_string(skin));
+  if (!(gravity >= 0) || !std::isfinite(gravity))
+    throw std::invalid_argument("soft-sphere system: gravity must be finite and >= 0, got " + std::to_string(gravity));
+  const int down = packing.dimension - 1;
+  if (gravity > 0 && packing.boundary.periodic[down])
+    throw std::invalid_argument(std::string("soft-sphere system: gravity acts along -") + "xyz"[down] +
+                                ", which must be walled (a periodic column under gravity has no floor)");
+  for (std::size_t i = 0; i < packing.size(); ++i)
+    if (!(packing.boundary.clearance(packing.box, packing.position(i)) > 0))
+      throw std::invalid_argument("soft-sphere system: particle " + std::to_string(i) +
+                                  "'s centre is not inside the walls or the container (positions[" + std::to_string(i) + "])");
 }
 
 bool SoftSystem::list_is_stale(const std::vector<double>& positions) const {
@@ -41,9 +52,14 @@ void SoftSystem::build_list(const std::vector<double>& positions) {
   for (std::size_t k = 0; k < positions.size(); ++k) {
     if (!std::isfinite(positions[k]))
       throw std::runtime_error("soft-sphere system: a coordinate is not finite (the minimisation diverged)");
-    packing_.positions[k] = wrap_into_box(positions[k], packing_.box[k % d]);
+    packing_.positions[k] = positions[k];
   }
+  for (std::size_t i = 0; i < packing_.size(); ++i) packing_.boundary.wrap(packing_.box, &packing_.positions[i * d]);
   built_at_ = positions;
+  near_walls_.clear();
+  if (!packing_.boundary.fully_periodic(d))
+    for (std::uint32_t i = 0; i < packing_.size(); ++i)
+      if (packing_.boundary.clearance(packing_.box, packing_.position(i)) < packing_.radii[i] + skin_) near_walls_.push_back(i);
   pairs_.clear();
   for_each_pair_below_surface_gap(packing_, {skin_, 0}, [&](std::uint32_t i, std::uint32_t j, const double* s) {
     ListedPair pair{i, j, packing_.radii[i] + packing_.radii[j], {0, 0, 0}};
@@ -72,6 +88,14 @@ void SoftSystem::for_each_overlap(const std::vector<double>& positions, PairVisi
   }
 }
 
+// Calls visit(i, contact) for every wall contact of a listed particle closer than its radius.
+template <int Dim, class WallVisitor>
+void SoftSystem::for_each_wall_overlap(const std::vector<double>& positions, WallVisitor&& visit) const {
+  for (const std::uint32_t i : near_walls_)
+    for (const WallContact& contact : packing_.boundary.wall_contacts(packing_.box, &positions[i * Dim], packing_.radii[i], 0))
+      visit(i, contact);
+}
+
 template <int Dim>
 SoftEvaluation SoftSystem::evaluate_in(const std::vector<double>& positions, std::vector<double>& forces) const {
   SoftEvaluation result;
@@ -89,6 +113,20 @@ SoftEvaluation SoftSystem::evaluate_in(const std::vector<double>& positions, std
       forces[pair.j * Dim + a] += scale * s[a];
     }
   });
+  for_each_wall_overlap<Dim>(positions, [&](std::uint32_t i, const WallContact& contact) {
+    const double r = packing_.radii[i];
+    const PairInteraction interaction = pair_interaction(potential_, -contact.relative_gap, r);
+    result.energy += interaction.energy;
+    result.virial += r * (1 + contact.relative_gap) * interaction.force;
+    result.wall_forces[contact.wall] += interaction.force;
+    ++result.wall_contacts;
+    for (int a = 0; a < Dim; ++a) forces[i * Dim + a] += interaction.force * contact.normal[a];
+  });
+  if (gravity_ > 0)
+    for (std::size_t i = 0; i < packing_.size(); ++i) {
+      result.gravitational_energy += gravity_ * positions[i * Dim + Dim - 1];
+      forces[i * Dim + Dim - 1] -= gravity_;
+    }
   return result;
 }
 
@@ -102,10 +140,20 @@ double SoftSystem::stiffness_bound(const std::vector<double>& positions) {
     row[pair.i] += 2 * (radial + tangential);
     row[pair.j] += 2 * (radial + tangential);
   };
-  if (packing_.dimension == 2)
+  const auto add_wall = [&](std::uint32_t i, const WallContact& contact) {
+    const double r = packing_.radii[i], overlap = -contact.relative_gap;
+    double bound = pair_radial_stiffness(potential_, overlap, r);
+    if (contact.wall == container_wall)
+      bound += pair_interaction(potential_, overlap, r).force / (packing_.boundary.container->radius - r * (1 + contact.relative_gap));
+    row[i] += bound;
+  };
+  if (packing_.dimension == 2) {
     for_each_overlap<2>(positions, add);
-  else
+    for_each_wall_overlap<2>(positions, add_wall);
+  } else {
     for_each_overlap<3>(positions, add);
+    for_each_wall_overlap<3>(positions, add_wall);
+  }
   return row.empty() ? 0 : *std::max_element(row.begin(), row.end());
 }
 
@@ -130,7 +178,14 @@ SoftEvaluation SoftSystem::evaluate(const std::vector<double>& positions, std::v
 }
 
 double SoftSystem::pressure(const SoftEvaluation& evaluation) const {
-  return evaluation.virial / (packing_.dimension * packing_.box_volume());
+  return evaluation.virial / (packing_.dimension * packing_.boundary.container_volume(packing_.box));
+}
+
+std::array<double, container_wall + 1> SoftSystem::wall_pressures(const SoftEvaluation& evaluation) const {
+  std::array<double, container_wall + 1> pressures{};
+  for (int wall = 0; wall <= container_wall; ++wall)
+    if (evaluation.wall_forces[wall] > 0) pressures[wall] = evaluation.wall_forces[wall] / packing_.boundary.wall_area(packing_.box, wall);
+  return pressures;
 }
 
 }  // namespace hardpack::soft

@@ -198,6 +198,12 @@ void print_summary(const Scene& scene, const PackingRun& run, const ContactNetwo
                  static_cast<unsigned long long>(mc->iterations), backbone.c_str(), network.rattlers, wall);
     return;
   }
+  if (const auto* soft = std::get_if<SoftResult>(&run.result); soft && soft->settled_under_gravity) {
+    std::fprintf(stderr, "settled under gravity at phi %.6f  E/N %.3e  gravitational E/N %.6g  %s  rattlers %zu  %.2f s\n",
+                 soft->jammed_packing_fraction, soft->energy_per_particle, soft->gravitational_energy_per_particle,
+                 backbone.c_str(), network.rattlers, wall);
+    return;
+  }
   if (const auto* soft = std::get_if<SoftResult>(&run.result)) {
     std::fprintf(stderr, "phi_J in [%.10f, %.10f]  E/N %.3e  %s  rattlers %zu  contacts %zu/%zu required  %zu minimisations  %.2f s\n",
                  soft->unjammed_packing_fraction, soft->jammed_packing_fraction, soft->energy_per_particle,
