@@ -5,7 +5,8 @@
 // The common problem: 3D monodisperse spheres (sigma = 1, mass 1) at random centres at phi = 0.70,
 // harmonic V = (eps/2)(1 - r/sigma)^2. LAMMPS gets V and -dV/dr tabulated at 20000 points
 // (pair_style table spline), the max norm (largest force vector on an atom), FIRE with semi-implicit
-// Euler, dmax 0.1 and dt_max = 10 dt = 0.4, below hardpack's 0.8 * 2 / omega_max. A tabulated force
+// Euler, dmax 0.1 and dt_max = 10 dt = 0.4; hardpack runs twice, at its bound (0.8 * 2 / omega_max of the
+// start) and at 0.4. A tabulated force
 // is good to ~1e-10 of F_0 near contact, so the tolerance is 1e-10 F_0, not the onset's 1e-14.
 #include <cmath>
 #include <cstdio>
@@ -43,6 +44,8 @@ namespace fs = std::filesystem;
 constexpr double start_packing_fraction = 0.70;
 constexpr double force_tolerance = 1e-10;  // in F_0 = eps / sigma
 constexpr int table_points = 20000;
+constexpr double lammps_timestep = 0.04, lammps_tmax = 10;  // dt_max = tmax dt
+constexpr double lammps_max_time_step = lammps_timestep * lammps_tmax;
 
 Packing random_start(std::size_t count, std::uint64_t seed) {
   Packing packing;
@@ -84,8 +87,8 @@ void write_inputs(const fs::path& dir, const Packing& start) {
   std::ofstream input(dir / "in.minimise");
   input << "units lj\natom_style sphere\nboundary p p p\nread_data start.data\n"
            "pair_style table spline " << table_points << "\npair_coeff * * harmonic.table HARMONIC 1.0\n"
-           "neighbor 0.1 bin\nneigh_modify every 1 delay 0 check yes\ntimestep 0.04\n"
-           "min_style fire\nmin_modify norm max dmax 0.1 tmax 10.0 integrator eulerimplicit\n"
+           "neighbor 0.1 bin\nneigh_modify every 1 delay 0 check yes\ntimestep " << lammps_timestep << "\n"
+           "min_style fire\nmin_modify norm max dmax 0.1 tmax " << lammps_tmax << " integrator eulerimplicit\n"
            "thermo_style custom step pe fmax\nthermo 100000\n"
            "minimize 0.0 " << force_tolerance << " 10000000 100000000\n";
 }
@@ -123,22 +126,28 @@ LammpsRun run_lammps(const Packing& start) {
   return run;
 }
 
-void print_minimisation_row(std::size_t count) {
+// Two hardpack rows against one LAMMPS run: dt_max from the start's Gershgorin bound (hardpack's
+// rule), and LAMMPS's dt_max = 0.4 (the same FIRE settings on both sides).
+void print_minimisation_rows(std::size_t count) {
   const Packing start = random_start(count, 1);
-  Packing packing = start;
-  soft::SoftMinimisationOptions options;
-  options.force_tolerance = force_tolerance;
-  const soft::SoftMinimisation ours = soft::minimise_soft(packing, {1.0, 2.0}, options);
   const LammpsRun lammps = run_lammps(start);
-  if (!lammps.ran) {
-    print_row({std::to_string(count), std::to_string(ours.iterations), format_number("%.2f", ours.seconds),
-               format_number("%.6e", ours.energy_per_particle), lammps.failure, "", "", "", ""});
-    return;
+  for (const double max_time_step : {0.0, lammps_max_time_step}) {
+    Packing packing = start;
+    soft::SoftMinimisationOptions options;
+    options.force_tolerance = force_tolerance;
+    options.max_time_step = max_time_step;
+    const soft::SoftMinimisation ours = soft::minimise_soft(packing, {1.0, 2.0}, options);
+    const std::string dt_max = max_time_step > 0 ? format_number("%.2g", max_time_step) : "bound";
+    if (!lammps.ran) {
+      print_row({std::to_string(count), dt_max, std::to_string(ours.iterations), format_number("%.2f", ours.seconds),
+                 format_number("%.6e", ours.energy_per_particle), lammps.failure, "", "", "", ""});
+      continue;
+    }
+    print_row({std::to_string(count), dt_max, std::to_string(ours.iterations), format_number("%.2f", ours.seconds),
+               format_number("%.6e", ours.energy_per_particle), std::to_string(lammps.iterations),
+               format_number("%.2f", lammps.cpu), format_number("%.6e", lammps.energy_per_particle),
+               format_number("%.2g", lammps.max_force), format_number("%.2f", lammps.cpu / ours.seconds)});
   }
-  print_row({std::to_string(count), std::to_string(ours.iterations), format_number("%.2f", ours.seconds),
-             format_number("%.6e", ours.energy_per_particle), std::to_string(lammps.iterations),
-             format_number("%.2f", lammps.cpu), format_number("%.6e", lammps.energy_per_particle),
-             format_number("%.2g", lammps.max_force), format_number("%.2f", lammps.cpu / ours.seconds)});
 }
 
 void print_onset_row(std::size_t count) {
@@ -161,10 +170,10 @@ void print_soft_benchmark(bool quick, bool large) {
   std::printf("FIRE from random centres at phi = %.2f, 3D monodisperse, harmonic, to the largest force below %.0e eps/sigma; "
               "LAMMPS: min_style fire on pair_style table (%d points), the same start. CPU seconds.\n\n",
               start_packing_fraction, force_tolerance, table_points);
-  print_header({"N", "hardpack iterations", "hardpack s", "hardpack E/N", "LAMMPS iterations", "LAMMPS s", "LAMMPS E/N",
+  print_header({"N", "hardpack dt_max", "hardpack iterations", "hardpack s", "hardpack E/N", "LAMMPS iterations", "LAMMPS s", "LAMMPS E/N",
                 "LAMMPS max force", "LAMMPS / hardpack time"});
-  print_minimisation_row(1000);
-  if (!quick) print_minimisation_row(10000);
+  print_minimisation_rows(1000);
+  if (!quick) print_minimisation_rows(10000);
   std::printf("\nJamming onset by bisection (the soft protocol's defaults: harmonic, V/N window 1e-16, force "
               "tolerance 1e-14), 3D monodisperse from random centres at phi = 0.66, seed 1. CPU seconds.\n\n");
   print_header({"N", "phi_J bracket", "E/N", "minimisations", "FIRE iterations", "CPU s"});

@@ -16,10 +16,10 @@ SoftMinimisation minimise_soft(Packing& packing, const SoftPotential& potential,
   const double started = thread_cpu_seconds();
   check_soft_potential(potential);
   if (!(options.force_tolerance > 0) || !(options.stable_fraction > 0 && options.stable_fraction < 1) || !(options.skin > 0) ||
-      !(options.max_displacement > 0) || !(options.energy_floor_per_particle >= 0))
+      !(options.max_displacement > 0) || !(options.energy_floor_per_particle >= 0) || !(options.max_time_step >= 0))
     throw std::invalid_argument(
         "soft minimisation: force_tolerance, skin and max_displacement must be > 0, stable_fraction in (0, 1), "
-        "energy_floor >= 0");
+        "energy_floor and max_time_step >= 0");
   if (packing.size() == 0) throw std::invalid_argument("soft minimisation: the packing has no particles");
   if (options.gravity > 0 && options.energy_floor_per_particle > 0)
     throw std::invalid_argument("soft minimisation: an energy floor (the onset's unjammed test) does not apply with gravity");
@@ -38,7 +38,10 @@ SoftMinimisation minimise_soft(Packing& packing, const SoftPotential& potential,
   const double stiffness = system.stiffness_bound(x);
   FireSettings settings;
   settings.force_tolerance = options.force_tolerance * force_unit;
-  settings.max_time_step = stiffness > 0 ? options.stable_fraction * 2 / std::sqrt(stiffness) : 1.0;
+  if (options.max_time_step > 0)
+    settings.max_time_step = options.max_time_step;
+  else
+    settings.max_time_step = stiffness > 0 ? options.stable_fraction * 2 / std::sqrt(stiffness) : 1.0;
   settings.time_step = settings.max_time_step / 10;
   settings.min_time_step = 0.02 * settings.time_step;
   settings.max_displacement = options.max_displacement * mean_diameter;

@@ -21,6 +21,9 @@ struct SoftMinimisationOptions {
   // the initial dt = dt_max / 10 and dt_min = dt / 50, the paper's ratios. At 3D N = 256 near onset,
   // dt_max 0.5 (fraction 0.87) took 26 000 iterations, 0.6 (just above 2 / omega_max) 880 000.
   double stable_fraction = 0.8;
+  // > 0: dt_max itself (time units sqrt(m / epsilon) <sigma>, m = 1) instead of the bound above, e.g.
+  // LAMMPS's for a like-for-like comparison (bench soft); 0: the bound.
+  double max_time_step = 0;
   double skin = 0.1;                      // Verlet skin, in mean diameters
   double max_displacement = 0.1;          // per particle and step, in mean diameters
   // Stop once the energy per particle is below this, in epsilon (the onset's unjammed test); 0: never.
