@@ -99,6 +99,15 @@ std::optional<ContainerSurfacePoint> Boundary::nearest_container_point(std::span
   return point;
 }
 
+double Boundary::wall_area(std::span<const double> box, int wall) const {
+  if (wall == container_wall) {
+    const double r = container->radius;
+    if (container->shape == Container::Shape::cylinder) return 2 * std::numbers::pi * r * box[container->axis];
+    return box.size() == 2 ? 2 * std::numbers::pi * r : 4 * std::numbers::pi * r * r;
+  }
+  return container_volume(box) / box[static_cast<std::size_t>(wall / 2)];  // the cross-section the particles reach
+}
+
 double Boundary::container_volume(std::span<const double> box) const {
   if (!container) {
     double volume = 1;
