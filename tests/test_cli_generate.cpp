@@ -107,11 +107,10 @@ TEST_CASE("bad input: exit status 2, a message naming the key path, no output fi
       {"N = 0", R"({"dimension": 3, "particles": {"count": 0}})", "particles.count"},
       {"missing file", "", scene_path},
       {"JSON syntax error", R"({"dimension": 3, "particles": {"count": 100},, })", scene_path},
-      // Scenes with walls read, but no protocol runs them yet: refused, never run as periodic.
-      {"a container", R"({"dimension": 3, "particles": {"count": 100}, "container": {"type": "cylinder", "radius": 3}})",
-       "container: walls and containers are not yet supported by the ls protocol"},
-      {"a walled box", R"({"dimension": 2, "particles": {"count": 50}, "box": {"periodic": [true, false]}, "protocol": {"type": "nve", "packing_fraction": 0.4, "time": 1}})",
-       "box.periodic: walls and containers are not yet supported by the nve protocol"},
+      // Walled ls scenes run, but not yet with the exact finish.
+      {"a container with the linear-programming finish",
+       R"({"dimension": 3, "particles": {"count": 100}, "container": {"type": "cylinder", "radius": 3}, "protocol": {"finish": "linear_programming"}})",
+       "protocol.finish: linear_programming does not run in walls or containers yet"},
   };
   for (const BadInput& bad : cases) {
     CAPTURE(bad.name);

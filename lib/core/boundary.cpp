@@ -100,6 +100,16 @@ double Boundary::container_volume(std::span<const double> box) const {
   return ball_volume(static_cast<int>(box.size()), r);
 }
 
+double Boundary::wall_area(std::span<const double> box) const {
+  const double volume = container_volume(box);
+  double area = 0;
+  for (std::size_t a = 0; a < box.size(); ++a)
+    if (has_planar_walls(static_cast<int>(a))) area += 2 * volume / box[a];
+  if (container) area += container->shape == Container::Shape::sphere ? static_cast<double>(box.size()) * volume / container->radius
+                                                                      : 2 * volume / container->radius;
+  return area;
+}
+
 int Boundary::free_rigid_motions(int dimension) const {
   int free = 0;
   for (int a = 0; a < dimension; ++a) free += periodic[a] && !container_bounds(a);

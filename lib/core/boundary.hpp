@@ -82,6 +82,11 @@ struct Boundary {
   // The volume available to the particles: the box volume, or the container's (pi R^2 L_axis for a
   // cylinder, 4/3 pi R^3 for a sphere, pi R^2 for a disk). The packing fraction's denominator.
   double container_volume(std::span<const double> box) const;
+  // The area of the walls the particles meet: per planar-walled axis a, its two faces' cross-sections
+  // of that volume, 2 container_volume / L_a; the container's surface, 2 pi R L_axis for a cylinder
+  // (2 V / R), 4 pi R^2 for a sphere and 2 pi R for a disk (d V / R). 0 when fully periodic. The
+  // wall pressure's denominator.
+  double wall_area(std::span<const double> box) const;
   // Separation s (dimension values, in place) folded to its minimum image along the periodic axes
   // only; along a walled axis it is left as it is. Inline: the pair searches call it per pair.
   void minimum_image(std::span<const double> box, double* separation) const {

@@ -95,6 +95,7 @@ class EventDrivenMD {
   using Motion = std::tuple_element_t<motion_index, std::tuple<Effects..., FreeFlight<Dim>>>;
   static constexpr bool accelerated = Motion::accelerated;
   static constexpr bool elastic = rule_index == sizeof...(Effects);
+  static constexpr bool walled = detail::effects_with_role<EffectRole::wall, Effects...>() > 0;
 
   EventDrivenMD(const Vector& box, std::vector<double> relative_radii, double shell, Effects... effects)
       : box_(box), shell_(shell), effects_(std::move(effects)...) {
@@ -257,9 +258,12 @@ class EventDrivenMD {
   double kinetic_energy_integral() const { return kinetic_energy_integral_; }
   // Over the time since the last reset_measurements() (reduced_pressure.hpp).
   double reduced_pressure() const { return hardpack::reduced_pressure(virial_sum_, kinetic_energy_integral_); }
+  // Sum of the impulses per unit mass J that every wall gave since the last reset_measurements().
+  double wall_impulse() const { return wall_impulse_; }
   void reset_measurements() {
     virial_sum_ = 0;
     kinetic_energy_integral_ = 0;
+    if constexpr (walled) wall_impulse_ = 0;
   }
   std::size_t bytes() const {
     return particles_.size() * (sizeof(Particle) + sizeof(Event) + 3 * sizeof(std::uint32_t)) +
@@ -485,6 +489,7 @@ class EventDrivenMD {
               const double impulse = resolve_wall_contact<Dim>(hit.normal, p.v, rate, rule().wall_coefficient(external_of_[i], now_));
               e.record(hit.face, impulse);
               virial_sum_ += radius * impulse;
+              wall_impulse_ += impulse;
               ++wall_contacts_;
             }
           }(),
@@ -552,6 +557,7 @@ class EventDrivenMD {
   double kinetic_energy_ = 0;
   double virial_sum_ = 0;
   double kinetic_energy_integral_ = 0;
+  double wall_impulse_ = 0;
   std::uint64_t wall_contacts_ = 0;
   struct NoMomentum {};
   [[no_unique_address]] std::conditional_t<accelerated, Vector, NoMomentum> momentum_{};  // total, now (under g)

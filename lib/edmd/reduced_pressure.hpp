@@ -12,3 +12,18 @@ inline double reduced_pressure(double virial_sum, double kinetic_energy_integral
 }
 
 }  // namespace hardpack
+
+namespace hardpack {
+
+// The walls' pressure in the same reduced units, P_wall V / (N kT) with P_wall the impulse the walls
+// gave per unit wall area per unit time and kT = 2 integral KE dt / (d N T):
+//   p_wall = d V sum_wall_contacts J / (2 A integral KE dt)
+// over a stretch of time, J per unit mass (EventDrivenMD::wall_impulse), V the volume inside the
+// walls and A their area (core/boundary.hpp: container_volume, wall_area). Without gravity the virial
+// theorem makes its mean equal to reduced_pressure's (walls.hpp). 0 before any time has passed.
+inline double reduced_wall_pressure(double wall_impulse, double kinetic_energy_integral, int dimension, double volume,
+                                    double wall_area) {
+  return kinetic_energy_integral > 0 ? dimension * volume * wall_impulse / (2.0 * wall_area * kinetic_energy_integral) : 0.0;
+}
+
+}  // namespace hardpack

@@ -35,10 +35,14 @@ std::vector<double> read_numbers(const ObjectReader& state, std::string_view key
   return numbers;
 }
 
+// The engine's own slack for a particle on a wall (edmd/walls.hpp, contains).
+constexpr double wall_round_off = 1e-9;
+
 void check_no_overlap(const Scene& scene, const std::vector<double>& box, const LsCheckpoint& checkpoint) {
   Packing packing;
   packing.dimension = scene.dimension;
   packing.box = box;
+  packing.boundary = scene.boundary;
   packing.positions = checkpoint.positions;
   packing.radii = make_relative_radii(scene);
   for (double& r : packing.radii) r *= checkpoint.scale;
@@ -48,14 +52,23 @@ void check_no_overlap(const Scene& scene, const std::vector<double>& box, const 
                           format_bound(relative_gap(packing, i, j, s)) + ", below " +
                           format_bound(deepest_round_off_overlap) + ")");
   });
+  for (std::size_t i = 0; i < packing.size(); ++i)
+    if (scene.boundary.penetrates(box, packing.position(i), packing.radii[i], wall_round_off))
+      throw ValidationError("state.positions[" + std::to_string(i * packing.dimension) + "]: particle " + std::to_string(i) +
+                            " lies outside the walls or the container at state.scale " + format_bound(checkpoint.scale) +
+                            " (clearance " + format_bound(scene.boundary.clearance(box, packing.position(i))) +
+                            ", radius " + format_bound(packing.radii[i]) + ")");
 }
 
 }  // namespace
 
 LsCheckpoint checkpoint_from_json(const json& document, const Scene& scene) {
   const ObjectReader state(document, "state");
+  const bool walled = !scene.boundary.fully_periodic(scene.dimension);
   state.allow_only({"stage", "positions", "velocities", "scale", "time", "stage_time", "collisions", "events",
-                    "stage_collisions", "windows", "reduced_pressure", "virial_sum", "kinetic_energy_integral"});
+                    "stage_collisions", "windows", "reduced_pressure", "virial_sum", "kinetic_energy_integral", "wall_impulse"});
+  if (!walled && state.find("wall_impulse"))
+    throw ValidationError(state.path_of("wall_impulse") + ": only a scene with walls or a container has it");
   LsCheckpoint checkpoint;
   const bool nve = scene.protocol == Scene::ProtocolKind::nve;
   // linear_programming: the finish was interrupted; the state is the compression's end, from which
@@ -93,6 +106,7 @@ LsCheckpoint checkpoint_from_json(const json& document, const Scene& scene) {
   checkpoint.reduced_pressure = number("reduced_pressure", at_least(0));
   checkpoint.virial_sum = number("virial_sum", at_least(0));
   checkpoint.kinetic_energy_integral = number("kinetic_energy_integral", at_least(0));
+  if (walled) checkpoint.wall_impulse = number("wall_impulse", at_least(0));
   checkpoint.collisions = counter("collisions", 0);
   checkpoint.events = counter("events", checkpoint.collisions);
   checkpoint.stage_collisions = counter("stage_collisions", 0);

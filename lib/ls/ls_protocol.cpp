@@ -8,10 +8,12 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 #include "core/geometry.hpp"
 #include "core/interrupt.hpp"
 #include "core/random.hpp"
+#include "edmd/boundary_walls.hpp"
 #include "edmd/calendar_queue.hpp"
 #include "edmd/event_driven_md.hpp"
 #include "edmd/heap_queue.hpp"
@@ -44,16 +46,18 @@ double neighbour_shell(double scene_shell, double reduced_pressure) {
   return reduced_pressure > 0 ? std::min(scene_shell, std::max(0.02, 5.0 / reduced_pressure)) : scene_shell;
 }
 
-template <int Dim, class Queue>
+// Walls...: the engine's wall policies for the scene's boundary (edmd/boundary_walls.hpp), none
+// for a periodic box.
+template <int Dim, class Queue, class... Walls>
 class LsRun {
  public:
   using Vector = Vec<Dim>;
+  static constexpr bool walled = sizeof...(Walls) > 0;
 
-  LsRun(const Scene& scene, const LsControl& control)
+  LsRun(const Scene& scene, const LsControl& control, const std::vector<double>& lengths, const Walls&... walls)
       : scene_(scene), control_(control), radii_(make_relative_radii(scene)), n_(radii_.size()), protocol_(scene.ls),
-        nve_(scene.protocol == Scene::ProtocolKind::nve), initial_packing_fraction_(box_packing_fraction(scene)) {
-    check_box_holds_growth(scene);
-    const std::vector<double> lengths = box_lengths(scene, radii_, initial_packing_fraction_);
+        nve_(scene.protocol == Scene::ProtocolKind::nve), initial_packing_fraction_(box_packing_fraction(scene)),
+        lengths_(lengths), walls_(walls...) {
     for (int k = 0; k < Dim; ++k) box_[k] = lengths[k];
     if (control.resume) {
       state_ = *control.resume;
@@ -98,12 +102,18 @@ class LsRun {
   void initial_state() {
     state_.stage = LsStage::start;
     state_.scale = 0;  // points
-    state_.positions.resize(n_ * Dim);
     state_.velocities.resize(n_ * Dim);
-    RandomEngine position_engine = make_engine(scene_.seed, RandomStream::positions);
-    boost::random::uniform_01<double> uniform;
-    for (std::size_t i = 0; i < n_; ++i)
-      for (int k = 0; k < Dim; ++k) state_.positions[i * Dim + k] = uniform(position_engine) * box_[k];
+    if constexpr (walled) {
+      // Points inside the walls and the container: random insertion of particles of radius 0.
+      state_.positions = insert_at_random(scene_, std::vector<double>(n_, 0.0), lengths_);
+      state_.wall_impulse = 0;
+    } else {
+      state_.positions.resize(n_ * Dim);
+      RandomEngine position_engine = make_engine(scene_.seed, RandomStream::positions);
+      boost::random::uniform_01<double> uniform;
+      for (std::size_t i = 0; i < n_; ++i)
+        for (int k = 0; k < Dim; ++k) state_.positions[i * Dim + k] = uniform(position_engine) * box_[k];
+    }
     draw_velocities(0);
   }
 
@@ -143,9 +153,12 @@ class LsRun {
   // windows (and when the engine changes), so a run resumed there repeats the arithmetic of an
   // uninterrupted one; in between, the engine keeps its neighbour lists and only re-predicts.
   template <class Growth>
-  EventDrivenMD<Dim, Growth, Queue>& engine(std::optional<EventDrivenMD<Dim, Growth, Queue>>& slot, const Growth& growth) {
+  using Engine = EventDrivenMD<Dim, Growth, Queue, Walls...>;
+
+  template <class Growth>
+  Engine<Growth>& engine(std::optional<Engine<Growth>>& slot, const Growth& growth) {
     const bool fresh = !slot || last_engine_ != &*slot || state_.windows % ls_windows_per_checkpoint == 0;
-    if (!slot) slot.emplace(box_, radii_, scene_.engine.shell);
+    if (!slot) std::apply([&](const Walls&... walls) { slot.emplace(box_, radii_, scene_.engine.shell, walls...); }, walls_);
     last_engine_ = &*slot;
     std::vector<Vector> x(n_), v(n_);
     for (std::size_t i = 0; i < n_; ++i)
@@ -162,8 +175,8 @@ class LsRun {
   }
 
   // Runs one window on the given engine and stores its final state; returns the window's pressure.
-  template <class Engine>
-  double window(Engine& md, double collisions_per_particle, double time_limit) {
+  template <class AnyEngine>
+  double window(AnyEngine& md, double collisions_per_particle, double time_limit) {
     md.reset_measurements();
     md.run(static_cast<std::uint64_t>(std::ceil(collisions_per_particle * static_cast<double>(n_))), time_limit);
     md.synchronise_all();
@@ -184,12 +197,16 @@ class LsRun {
     events_before_ = md.events();
     last_virial_ = md.virial_sum();
     last_kinetic_integral_ = md.kinetic_energy_integral();
+    if constexpr (walled) {
+      last_wall_impulse_ = md.wall_impulse();
+      wall_pressure_ = wall_pressure(last_wall_impulse_, last_kinetic_integral_);
+    }
     engine_bytes_ = static_cast<double>(md.bytes());
     return md.reduced_pressure();
   }
 
-  template <class Engine>
-  void forget_counts(Engine& md) {
+  template <class AnyEngine>
+  void forget_counts(AnyEngine& md) {
     collisions_before_ = md.collisions();
     events_before_ = md.events();
   }
@@ -288,7 +305,8 @@ class LsRun {
   Packing current_packing() const {
     Packing packing;
     packing.dimension = Dim;
-    packing.box.assign(box_.data(), box_.data() + Dim);
+    packing.box = lengths_;
+    packing.boundary = scene_.boundary;
     packing.positions = state_.positions;
     packing.radii.resize(n_);
     for (std::size_t i = 0; i < n_; ++i) packing.radii[i] = radii_[i] * state_.scale;
@@ -306,6 +324,10 @@ class LsRun {
       state_.virial_sum += last_virial_;
       state_.kinetic_energy_integral += last_kinetic_integral_;
       state_.reduced_pressure = reduced_pressure(state_.virial_sum, state_.kinetic_energy_integral);
+      if constexpr (walled) {
+        *state_.wall_impulse += last_wall_impulse_;
+        wall_pressure_ = wall_pressure(*state_.wall_impulse, state_.kinetic_energy_integral);
+      }
     } else {
       state_.reduced_pressure = pressure;
     }
@@ -322,6 +344,11 @@ class LsRun {
         enter(LsStage::measure);
       }
     }
+  }
+
+  double wall_pressure(double impulse, double kinetic_energy_integral) const {
+    return reduced_wall_pressure(impulse, kinetic_energy_integral, Dim, scene_.boundary.container_volume(lengths_),
+                                 scene_.boundary.wall_area(lengths_));
   }
 
   LsProgress progress() const {
@@ -349,6 +376,7 @@ class LsRun {
       result.measured_time = measured_time_;
       result.collision_rate = 2.0 * static_cast<double>(measured_collisions_) / (static_cast<double>(n_) * measured_time_);
     }
+    if constexpr (walled) result.wall_pressure = wall_pressure_;
     result.checkpoint = state_;
     result.engine_bytes = engine_bytes_;
     return result;
@@ -361,14 +389,17 @@ class LsRun {
   LsProtocol protocol_;
   bool nve_;  // the NVE measurement: the start, then equilibrate and measure at fixed size
   double initial_packing_fraction_;
+  std::vector<double> lengths_;
+  [[no_unique_address]] std::tuple<Walls...> walls_;
   Vector box_;
   LsCheckpoint state_;
   JammingFinishSchedule finish_;
-  std::optional<EventDrivenMD<Dim, LinearGrowth, Queue>> growing_;
-  std::optional<EventDrivenMD<Dim, FixedSize, Queue>> fixed_;
+  std::optional<Engine<LinearGrowth>> growing_;
+  std::optional<Engine<FixedSize>> fixed_;
   const void* last_engine_ = nullptr;
   std::uint64_t collisions_before_ = 0, events_before_ = 0;
   double last_virial_ = 0, last_kinetic_integral_ = 0;
+  double last_wall_impulse_ = 0, wall_pressure_ = 0;  // with walls: of the last window (NVE: of the measurement)
   double measured_time_ = 0;
   std::uint64_t measured_collisions_ = 0;
   double engine_bytes_ = 0;
@@ -383,8 +414,15 @@ class LsRun {
 
 template <int Dim>
 LsResult run_in_dimension(const Scene& scene, const LsControl& control) {
-  if (scene.engine.queue == QueueKind::heap) return LsRun<Dim, HeapQueue>(scene, control).run();
-  return LsRun<Dim, CalendarQueue>(scene, control).run();
+  check_box_holds_growth(scene);
+  check_jamming_finish(scene);
+  const std::vector<double> lengths = box_lengths(scene, make_relative_radii(scene), box_packing_fraction(scene));
+  Vec<Dim> box;
+  for (int k = 0; k < Dim; ++k) box[k] = lengths[k];
+  return with_boundary_walls<Dim>(scene.boundary, box, [&]<class... Walls>(const Walls&... walls) {
+    if (scene.engine.queue == QueueKind::heap) return LsRun<Dim, HeapQueue, Walls...>(scene, control, lengths, walls...).run();
+    return LsRun<Dim, CalendarQueue, Walls...>(scene, control, lengths, walls...).run();
+  });
 }
 
 }  // namespace
@@ -406,6 +444,10 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LsCheckpoint, stage, positions, velocities, s
                                    events, stage_collisions, windows, reduced_pressure, virial_sum,
                                    kinetic_energy_integral)
 
-nlohmann::json checkpoint_to_json(const LsCheckpoint& checkpoint) { return checkpoint; }
+nlohmann::json checkpoint_to_json(const LsCheckpoint& checkpoint) {
+  nlohmann::json out = checkpoint;
+  if (checkpoint.wall_impulse) out["wall_impulse"] = *checkpoint.wall_impulse;  // walled scenes only
+  return out;
+}
 
 }  // namespace hardpack

@@ -6,6 +6,7 @@
 // nve) shares the start, then runs at fixed size and reports the equilibrium pressure.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -63,6 +64,8 @@ struct LsCheckpoint {
   std::uint64_t windows = 0;
   double reduced_pressure = 0;        // of the last window
   double virial_sum = 0, kinetic_energy_integral = 0;  // NVE measurement accumulators
+  // With walls or a container only: the walls' impulse per unit mass over the NVE measurement.
+  std::optional<double> wall_impulse;
 };
 
 nlohmann::json checkpoint_to_json(const LsCheckpoint& checkpoint);
@@ -74,7 +77,9 @@ nlohmann::json checkpoint_to_json(const LsCheckpoint& checkpoint);
 // at radii relative radius * scale beyond round-off (relative gap >= -1e-10, by a cell search);
 // times, pressure and the NVE accumulators finite and >= 0; integer counters with
 // stage_collisions <= collisions <= events and windows a multiple of ls_windows_per_checkpoint (the only
-// windows that write checkpoints). Throws ValidationError naming the key, e.g. "state.positions[12]".
+// windows that write checkpoints); with walls or a container, every particle inside them at its radius
+// (Boundary::penetrates within 1e-9 of it) and wall_impulse finite and >= 0, which a periodic
+// scene's checkpoint does not have. Throws ValidationError naming the key, e.g. "state.positions[12]".
 LsCheckpoint checkpoint_from_json(const nlohmann::json& state, const Scene& scene);
 
 struct LsControl {
@@ -85,7 +90,11 @@ struct LsControl {
 struct LsResult {
   Packing packing;
   double reduced_pressure = 0;   // of the last window (NVE: over the whole measurement); NaN (JSON null)
-                                 // when the stop was met at the start, before any window measured it
+                                 // when the stop was met at the start, before any window measured it.
+                                 // With walls: P V / (N kT) from the pair and wall virial (walls.hpp)
+  // With walls or a container only: the walls' pressure over the same time, impulse per unit wall area
+  // per unit time in the same units (edmd/reduced_pressure.hpp, reduced_wall_pressure).
+  std::optional<double> wall_pressure;
   double packing_fraction = 0;
   std::uint64_t collisions = 0;
   std::uint64_t events = 0;

@@ -8,12 +8,11 @@
 #include "core/cpu_time.hpp"
 #include "core/geometry.hpp"
 #include "core/interrupt.hpp"
-#include "core/validation_error.hpp"
+#include "edmd/boundary_walls.hpp"
 #include "edmd/calendar_queue.hpp"
 #include "edmd/event_driven_md.hpp"
 #include "edmd/motion.hpp"
 #include "edmd/restitution.hpp"
-#include "edmd/walls.hpp"
 #include "scene/initial_conditions.hpp"
 
 namespace hardpack {
@@ -110,26 +109,16 @@ DepositionResult deposit(const Scene& scene, const Packing& start, const Progres
   return result;
 }
 
-// The engine for the scene's walls: planar walls along the last axis alone or along every axis, or a
-// cylinder along the last axis with its floor and lid (check_deposition_box refuses the rest).
+// The engine for the scene's walls (check_deposition_box refuses boundaries without a floor).
 DepositionResult deposit_in_walls(const Scene& scene, const Packing& start, const Progress& progress) {
-  const Boundary& b = scene.boundary;
-  const bool all_walled = std::none_of(b.periodic.begin(), b.periodic.begin() + scene.dimension, [](bool p) { return p; });
-  const bool only_floor = std::all_of(b.periodic.begin(), b.periodic.begin() + scene.dimension - 1, [](bool p) { return p; });
-  if (scene.dimension == 2) {
-    const Vec<2> box(start.box[0], start.box[1]);
-    if (only_floor) return deposit<2>(scene, start, progress, PlanarWalls<2, 2u>(box));
-    return deposit<2>(scene, start, progress, PlanarWalls<2, 3u>(box));
-  }
-  const Vec<3> box(start.box[0], start.box[1], start.box[2]);
-  if (b.container) {
-    const Vec<3> centre = box / 2;
-    return deposit<3>(scene, start, progress, CylinderWall<2>(centre, b.container->radius, box[2]), PlanarWalls<3, 4u>(box));
-  }
-  if (only_floor) return deposit<3>(scene, start, progress, PlanarWalls<3, 4u>(box));
-  if (all_walled) return deposit<3>(scene, start, progress, PlanarWalls<3, 7u>(box));
-  throw ValidationError("box.periodic: a 3D deposition has walls along z alone or along every axis (x, y and z), or a "
-                        "cylinder container along z");
+  const auto in_dimension = [&]<int Dim>() {
+    Vec<Dim> box;
+    for (int a = 0; a < Dim; ++a) box[a] = start.box[a];
+    return with_boundary_walls<Dim>(scene.boundary, box, [&](const auto&... walls) {
+      return deposit<Dim>(scene, start, progress, walls...);
+    });
+  };
+  return scene.dimension == 2 ? in_dimension.template operator()<2>() : in_dimension.template operator()<3>();
 }
 
 }  // namespace

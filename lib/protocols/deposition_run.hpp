@@ -44,8 +44,8 @@ struct DepositionResult {
 // The bulk's margin from the walls and the top, in mean diameters (the tomography convention).
 inline constexpr double deposition_bulk_margin = 4.0;
 
-// The insertion draws from the scene's seed. Throws ValidationError for walls the engine is not
-// instantiated for (naming box.periodic), std::invalid_argument from the engine's checks. An
+// The insertion draws from the scene's seed; the engine has the scene's walls (edmd/boundary_walls.hpp).
+// Throws std::invalid_argument from the engine's checks. An
 // interrupt ends the run with interrupted set and the deposit as it is.
 DepositionResult run_deposition(const Scene& scene, const std::function<void(const DepositionProgress&)>& progress = {});
 

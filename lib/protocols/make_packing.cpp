@@ -3,8 +3,6 @@
 #include <cmath>
 
 #include "core/random.hpp"
-#include "core/validation_error.hpp"
-#include "scene/scene_names.hpp"
 
 namespace hardpack {
 
@@ -23,9 +21,10 @@ PackingRun event_driven_run(const Scene& scene, const ProtocolHooks& hooks) {
   const bool nve = scene.protocol == Scene::ProtocolKind::nve;
   PackingRun run{.result = run_event_driven(run_scene, ls_control(hooks))};
   const LsResult& result = std::get<LsResult>(run.result);
-  run.jams = !nve;
+  run.jams = !nve && (scene.boundary.fully_periodic(scene.dimension) || linear_programming_finish_with_walls);
   run.metrics = {{"reduced_pressure", result.reduced_pressure}, {"collisions", result.collisions},
                  {"events", result.events}, {"simulated_time", result.time}, {"stop_reason", result.stop_reason}};
+  if (result.wall_pressure) run.metrics["wall_pressure"] = *result.wall_pressure;
   if (nve) {
     run.metrics["measured_time"] = result.measured_time;
     run.metrics["collision_rate_per_particle"] = result.collision_rate;
@@ -111,13 +110,6 @@ const LsCheckpoint* PackingRun::checkpoint() const {
 }
 
 PackingRun make_packing(const Scene& scene, const ProtocolHooks& hooks) {
-  // ls and nve read walls and containers, but their engine does not run them yet: never run such a
-  // scene as periodic.
-  if (scene.protocol != Scene::ProtocolKind::deposition && !scene.boundary.fully_periodic(scene.dimension))
-    throw ValidationError(std::string(scene.boundary.container ? "container" : "box.periodic") +
-                          ": walls and containers are not yet supported by the " +
-                          std::string(scene_names::name_of(scene.protocol, scene_names::protocols)) +
-                          " protocol (its engine runs periodic boxes only)");
   switch (scene.protocol) {
     case Scene::ProtocolKind::ls:
     case Scene::ProtocolKind::nve:

@@ -41,7 +41,7 @@ struct PackingRun {
   ProtocolResult result;
   // The protocol's measurements as the packing document's "metrics" carries them: ls: reduced_pressure,
   // collisions, events, simulated_time, stop_reason, jamming_finish (and linear_programming_finish
-  // when it ran); nve: the same without a finish, with measured_time and collision_rate_per_particle;
+  // when it ran), and with walls or a container wall_pressure (LsResult::wall_pressure); nve: the same without a finish, with measured_time and collision_rate_per_particle;
   // mc: iterations, last_relative_growth, acceptance, jamming_finish; soft: the bracket, energy per
   // particle, pressure in epsilon / <sigma>^d, minimisations, FIRE iterations; deposition: settled, the
   // energies per particle in m g <d>, time, collisions, wall contacts and the bulk's packing fraction. Dimensionless, so either
@@ -53,7 +53,8 @@ struct PackingRun {
   std::string interrupted_during;
   // The protocol makes a jammed packing of hard particles (ls, mc), so the jamming certificate applies
   // to it; an nve run's packing is an equilibrium fluid, a soft one overlaps (certify it shrunk to
-  // contact, docs/soft.md).
+  // contact, docs/soft.md); a walled ls packing is certified by default once the certificate runs
+  // in walls (scene.hpp, linear_programming_finish_with_walls).
   bool jams = true;
 
   const Packing& packing() const;

@@ -31,7 +31,8 @@ class InsertionGrid {
       : boundary_(boundary), box_(box) {
     std::size_t total = 1;
     for (std::size_t a = 0; a < box.size(); ++a) {
-      cells_[a] = std::max(1, static_cast<int>(std::min(box[a] / largest_diameter, 1e3)));
+      // Points (radius 0, the LS start) overlap nothing: one cell.
+      cells_[a] = largest_diameter > 0 ? std::max(1, static_cast<int>(std::min(box[a] / largest_diameter, 1e3))) : 1;
       total *= cells_[a];
     }
     members_.resize(total);

@@ -46,7 +46,16 @@ enum class JammingFinish { none, slow_compression, linear_programming };
 // slow_compression: the programs grow faster than N (3D, CPU: N = 1000 6 s, N = 2000 104 s, N = 1e4
 // more than 6 minutes for the first program alone).
 inline constexpr std::size_t linear_programming_finish_up_to = 2000;
-JammingFinish default_jamming_finish(std::size_t count);
+// Whether the linear-programming finish and the jamming certificate run in walls and containers. Not
+// yet: their programs take periodic boxes only. Until then a walled ls scene finishes by
+// slow_compression by default, refuses linear_programming (check_jamming_finish) and is not
+// certified by default (protocols/make_packing.cpp); enabling them is this one line.
+inline constexpr bool linear_programming_finish_with_walls = false;
+// The default finish of an ls scene of `count` particles, `walled` when its boundary is not fully periodic.
+JammingFinish default_jamming_finish(std::size_t count, bool walled);
+// Throws ValidationError naming protocol.finish when the ls scene's finish cannot run in its boundary.
+struct Scene;
+void check_jamming_finish(const Scene& scene);
 // The finish's name in scene files: "none", "slow_compression", "linear_programming".
 std::string jamming_finish_name(JammingFinish finish);
 

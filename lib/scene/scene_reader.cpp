@@ -85,8 +85,16 @@ StopCriteria read_stop(const ObjectReader& reader) {
 
 }  // namespace
 
-JammingFinish default_jamming_finish(std::size_t count) {
+JammingFinish default_jamming_finish(std::size_t count, bool walled) {
+  if (walled && !linear_programming_finish_with_walls) return JammingFinish::slow_compression;
   return count <= linear_programming_finish_up_to ? JammingFinish::linear_programming : JammingFinish::slow_compression;
+}
+
+void check_jamming_finish(const Scene& scene) {
+  if (scene.protocol == Scene::ProtocolKind::ls && scene.ls.finish == JammingFinish::linear_programming &&
+      !linear_programming_finish_with_walls && !scene.boundary.fully_periodic(scene.dimension))
+    throw ValidationError("protocol.finish: linear_programming does not run in walls or containers yet (its programs "
+                          "take periodic boxes only); use slow_compression (the default with walls) or none");
 }
 
 double max_nve_packing_fraction(int dimension) { return dimension == 2 ? 0.7 : 0.54; }
@@ -103,7 +111,7 @@ double default_initial_packing_fraction(int dimension) {
   return dimension == 2 ? default_ls_initial_packing_fraction_2d : LsProtocol{}.initial_packing_fraction;
 }
 
-LsProtocol read_ls(const ObjectReader& reader, int dimension, std::size_t count) {
+LsProtocol read_ls(const ObjectReader& reader, int dimension, std::size_t count, bool walled) {
   // equilibration_time 0: scene files written before NVE was its own protocol carry it in every LS scene.
   reader.allow_only(
       {"type", "initial_packing_fraction", "growth_rate", "rescale_period", "equilibration_time", "stop", "finish"});
@@ -119,7 +127,7 @@ LsProtocol read_ls(const ObjectReader& reader, int dimension, std::size_t count)
   ls.growth_rate = reader.number("growth_rate", above(0)).value_or(ls.growth_rate);
   ls.rescale_period = reader.number("rescale_period", above(0)).value_or(ls.rescale_period);
   ls.stop = read_stop(reader.object_or_empty("stop"));
-  ls.finish = reader.name("finish", scene_names::finishes).value_or(default_jamming_finish(count));
+  ls.finish = reader.name("finish", scene_names::finishes).value_or(default_jamming_finish(count, walled));
   if (expected_ls_collisions(count, ls) > max_expected_ls_collisions)
     fail(reader.path_of("growth_rate"),
          "too slow: the compression would take about " + format_bound(expected_ls_collisions(count, ls)) +
@@ -267,7 +275,7 @@ void read_protocol(const ObjectReader& reader, Scene& scene) {
   else if (scene.protocol == Scene::ProtocolKind::nve) growth_rate = nullptr;
   switch (scene.protocol) {
     case Scene::ProtocolKind::ls:
-      scene.ls = read_ls(reader, scene.dimension, scene.count);
+      scene.ls = read_ls(reader, scene.dimension, scene.count, !scene.boundary.fully_periodic(scene.dimension));
       break;
     case Scene::ProtocolKind::nve:
       scene.nve = growth_rate ? read_nve_as_ls(reader, scene.dimension) : read_nve(reader, scene.dimension);
@@ -404,6 +412,7 @@ Scene parse_scene(const json& document) {
   read_box_and_container(root, scene);
   read_protocol(root.object_or_empty("protocol"), scene);
   check_initial_packing_fraction(root, scene);
+  check_jamming_finish(scene);
   scene.seed = root.integer("seed", 0).value_or(scene.seed);
   scene.engine = read_engine(root.object_or_empty("engine"));
   scene.output = read_output(root.object_or_empty("output"));
