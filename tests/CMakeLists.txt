@@ -3,7 +3,7 @@
 # Labels: every test is `full`; all but the slow ones below are also `quick` (ctest -L quick: about
 # a minute on this project's 2-core machine). A test that takes more than ~10 s goes on this list.
 set(HARDPACK_SLOW_TESTS test_certify_ls_packings test_cli_bench_accuracy test_ls_protocol test_analysis_compacity
-                        test_cli_outputs test_cli_interrupt test_soft_jamming_onset)
+                        test_cli_outputs test_cli_interrupt test_soft_jamming_onset test_ls_walls)
 find_package(doctest REQUIRED)
 file(GLOB HARDPACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${HARDPACK_TEST_SOURCES})

@@ -15,9 +15,16 @@ LsControl ls_control(const ProtocolHooks& hooks) {
   return control;
 }
 
-PackingRun event_driven_run(const Scene& scene, const ProtocolHooks& hooks) {
+// The scene an LS, NVE or deposition run starts from: the scene itself, or for enumeration trial k
+// the scene with seed stream_seed(seed, RandomStream::trial, k) (ProtocolHooks::trial).
+Scene scene_for_trial(const Scene& scene, const ProtocolHooks& hooks) {
   Scene run_scene = scene;
   if (hooks.trial) run_scene.seed = stream_seed(scene.seed, RandomStream::trial, *hooks.trial);
+  return run_scene;
+}
+
+PackingRun event_driven_run(const Scene& scene, const ProtocolHooks& hooks) {
+  const Scene run_scene = scene_for_trial(scene, hooks);
   const bool nve = scene.protocol == Scene::ProtocolKind::nve;
   PackingRun run{.result = run_event_driven(run_scene, ls_control(hooks))};
   const LsResult& result = std::get<LsResult>(run.result);
@@ -71,8 +78,7 @@ PackingRun soft_run(const Scene& scene, const ProtocolHooks& hooks) {
 }
 
 PackingRun deposition_run(const Scene& scene, const ProtocolHooks& hooks) {
-  Scene run_scene = scene;
-  if (hooks.trial) run_scene.seed = stream_seed(scene.seed, RandomStream::trial, *hooks.trial);
+  const Scene run_scene = scene_for_trial(scene, hooks);
   std::function<void(const DepositionProgress&)> progress;
   if (hooks.progress) progress = [&hooks](const DepositionProgress& p) { hooks.progress(p); };
   PackingRun run{.result = run_deposition(run_scene, progress)};
