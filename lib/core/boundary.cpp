@@ -119,6 +119,15 @@ double Boundary::container_volume(std::span<const double> box) const {
   return ball_volume(static_cast<int>(box.size()), r);
 }
 
+double Boundary::wall_area(std::span<const double> box) const {
+  double area = 0;
+  for (std::size_t a = 0; a < box.size(); ++a)
+    if (has_planar_walls(static_cast<int>(a)))
+      area += wall_area(box, 2 * static_cast<int>(a)) + wall_area(box, 2 * static_cast<int>(a) + 1);
+  if (container) area += wall_area(box, container_wall);
+  return area;
+}
+
 int Boundary::free_rigid_motions(int dimension) const {
   int free = 0;
   for (int a = 0; a < dimension; ++a) free += periodic[a] && !container_bounds(a);

@@ -98,6 +98,10 @@ struct Boundary {
   // cylinder along a); the container, 2 pi R L_axis for a cylinder, 4 pi R^2 for a sphere, 2 pi R for
   // a disk. Force per area on a wall is its pressure.
   double wall_area(std::span<const double> box, int wall) const;
+  // The area of all the walls the particles meet (planes of axes the container does not bound, and the
+  // container): the sum of wall_area(box, wall) over them; 0 when fully periodic. The wall pressure's
+  // denominator.
+  double wall_area(std::span<const double> box) const;
   // Separation s (dimension values, in place) folded to its minimum image along the periodic axes
   // only; along a walled axis it is left as it is. Inline: the pair searches call it per pair.
   void minimum_image(std::span<const double> box, double* separation) const {
