@@ -135,11 +135,20 @@ void print_row(const std::string& name, const std::string& value, const std::str
   std::fflush(stdout);  // rows appear as they are measured
 }
 
+double collisions_per_particle(bool quick) { return quick ? 10 : 50; }
+double minimum_collisions(bool quick) { return quick ? 2e5 : 1e6; }
+
 }  // namespace
+
+double periodic_nve_collisions_per_second(std::size_t n, bool quick) {
+  return time_nve<FixedSize, CalendarQueue>(make_fluid(n, 0.5, 7), collisions_per_particle(quick), minimum_collisions(quick),
+                                            FixedSize{1.0}, EngineOptions{}.shell)
+      .collisions_per_second;
+}
 
 void print_engine_benchmark(bool quick, bool million) {
   const double shell = EngineOptions{}.shell;
-  const double per_particle = quick ? 10 : 50;
+  const double per_particle = collisions_per_particle(quick);
   std::printf("hardpack %s (%s) bench engine%s: 3D hard spheres, one thread, CPU time\n\n", HARDPACK_VERSION,
               build_git_revision(), quick ? " --quick" : "");
   print_row("measurement", "value", "note");
@@ -150,7 +159,7 @@ void print_engine_benchmark(bool quick, bool million) {
   // speed on a shared machine drifts by 2x over minutes.
   const std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{1000, 10000} : std::vector<std::size_t>{1000, 10000, 100000};
   const std::size_t rounds = quick ? 1 : 3;
-  const double min_collisions = quick ? 2e5 : 1e6;
+  const double min_collisions = minimum_collisions(quick);
   std::vector<Fluid> fluids;
   for (std::size_t n : sizes) fluids.push_back(make_fluid(n, 0.5, 7));
   const Fluid& small = fluids.front();

@@ -1,4 +1,4 @@
-// hardpack bench engine|enumeration|accuracy|certify|finish|soft: the options, then the benchmark in bench/; bench
+// hardpack bench engine|enumeration|accuracy|certify|finish|soft|deposition: the options, then the benchmark in bench/; bench
 // accuracy also writes its JSON report and plots.
 #include <algorithm>
 #include <chrono>
@@ -12,6 +12,7 @@
 #include "certify_benchmark.hpp"
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "deposition_benchmark.hpp"
 #include "engine_benchmark.hpp"
 #include "enumeration_benchmark.hpp"
 #include "finish_benchmark.hpp"
@@ -80,6 +81,19 @@ int bench_soft(const Arguments& args) {
   line.option({.name = "--large", .help = "also the N = 1e4 onset (CPU minutes)", .set = set_to(large, true)});
   line.parse(args);
   bench::print_soft_benchmark(quick, large);
+  return 0;
+}
+
+int bench_deposition(const Arguments& args) {
+  std::size_t particles = 10000;
+  CommandLine line("bench deposition");
+  line.describe("N spheres poured with e = 0.5 until settled, 0.05 <d>^2 of floor per particle, 70 <d> high, periodic "
+                "sides; beside it the engine's periodic NVE row at the same N, same run (Markdown on stdout, progress "
+                "on stderr). A benchmark, not a test.");
+  line.option({.name = "--particles", .value = "N", .help = "the number of spheres", .default_shown = "10000",
+               .set = [&](const std::string& v) { particles = static_cast<std::size_t>(integer_value(v, 100, 10000000)); }});
+  line.parse(args);
+  bench::print_deposition_benchmark(particles);
   return 0;
 }
 

@@ -33,5 +33,6 @@ int bench_accuracy(const Arguments& args);
 int bench_certify(const Arguments& args);
 int bench_finish(const Arguments& args);
 int bench_soft(const Arguments& args);
+int bench_deposition(const Arguments& args);
 
 }  // namespace hardpack::cli

@@ -36,6 +36,8 @@ const std::vector<Command>& all_commands() {
       {"bench finish", "the linear-programming finish's cost beside the compression's, and the certificate's",
        bench_finish},
       {"bench soft", "soft-sphere FIRE beside LAMMPS's on the same start, and the jamming onset's cost", bench_soft},
+      {"bench deposition", "N = 1e4 spheres poured with e = 0.5 until settled: CPU s, collisions, beside periodic NVE",
+       bench_deposition},
   };
   return commands;
 }
