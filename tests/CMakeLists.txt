@@ -3,7 +3,7 @@
 # Labels: every test is `full`; all but the slow ones below are also `quick` (ctest -L quick: about
 # a minute on this project's 2-core machine). A test that takes more than ~10 s goes on this list.
 set(HARDPACK_SLOW_TESTS test_certify_ls_packings test_cli_bench_accuracy test_ls_protocol test_analysis_compacity
-                        test_cli_outputs test_cli_interrupt test_soft_jamming_onset)
+                        test_cli_outputs test_cli_interrupt test_soft_jamming_onset test_jamming_walls)
 find_package(doctest REQUIRED)
 file(GLOB HARDPACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${HARDPACK_TEST_SOURCES})
@@ -28,10 +28,12 @@ foreach(source ${HARDPACK_TEST_SOURCES})
 endforeach()
 
 # Voro++ (Debian voro++-dev) is the independent reference for the radical Voronoi tests.
-if(TARGET test_voronoi_voropp)
-  find_library(VOROPP_LIBRARY voro++ REQUIRED)
-  target_link_libraries(test_voronoi_voropp PRIVATE ${VOROPP_LIBRARY})
-endif()
+foreach(name test_voronoi_voropp test_voronoi_walls)
+  if(TARGET ${name})
+    find_library(VOROPP_LIBRARY voro++ REQUIRED)
+    target_link_libraries(${name} PRIVATE ${VOROPP_LIBRARY})
+  endif()
+endforeach()
 
 # The certificate tests certify packings made by the LS protocol, and the exact-jamming tests start from them.
 foreach(name test_certify_ls_packings test_certify_rigidity test_certify_floppy_motion test_jamming_sequential_lp)

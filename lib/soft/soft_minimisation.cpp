@@ -16,19 +16,21 @@ SoftMinimisation minimise_soft(Packing& packing, const SoftPotential& potential,
   const double started = thread_cpu_seconds();
   check_soft_potential(potential);
   if (!(options.force_tolerance > 0) || !(options.stable_fraction > 0 && options.stable_fraction < 1) || !(options.skin > 0) ||
-      !(options.max_displacement > 0) || !(options.energy_floor_per_particle >= 0))
+      !(options.max_displacement > 0) || !(options.energy_floor_per_particle >= 0) || !(options.max_time_step >= 0))
     throw std::invalid_argument(
         "soft minimisation: force_tolerance, skin and max_displacement must be > 0, stable_fraction in (0, 1), "
-        "energy_floor >= 0");
+        "energy_floor and max_time_step >= 0");
   if (packing.size() == 0) throw std::invalid_argument("soft minimisation: the packing has no particles");
+  if (options.gravity > 0 && options.energy_floor_per_particle > 0)
+    throw std::invalid_argument("soft minimisation: an energy floor (the onset's unjammed test) does not apply with gravity");
   const double mean_diameter = packing.mean_diameter();
   const double force_unit = potential.epsilon / mean_diameter;
 
-  SoftSystem system(packing, potential, options.skin * mean_diameter);
+  SoftSystem system(packing, potential, options.skin * mean_diameter, options.gravity);
   SoftEvaluation last;
   const EnergyAndForces energy_and_forces = [&](const std::vector<double>& x, std::vector<double>& forces) {
     last = system.evaluate(x, forces);
-    return last.energy;
+    return last.energy + last.gravitational_energy;
   };
   std::vector<double> x = packing.positions;
   // Semi-implicit Euler is stable for dt < 2 / omega_max: dt_max is a fraction of that, omega_max^2
@@ -36,7 +38,10 @@ SoftMinimisation minimise_soft(Packing& packing, const SoftPotential& potential,
   const double stiffness = system.stiffness_bound(x);
   FireSettings settings;
   settings.force_tolerance = options.force_tolerance * force_unit;
-  settings.max_time_step = stiffness > 0 ? options.stable_fraction * 2 / std::sqrt(stiffness) : 1.0;
+  if (options.max_time_step > 0)
+    settings.max_time_step = options.max_time_step;
+  else
+    settings.max_time_step = stiffness > 0 ? options.stable_fraction * 2 / std::sqrt(stiffness) : 1.0;
   settings.time_step = settings.max_time_step / 10;
   settings.min_time_step = 0.02 * settings.time_step;
   settings.max_displacement = options.max_displacement * mean_diameter;
@@ -45,13 +50,19 @@ SoftMinimisation minimise_soft(Packing& packing, const SoftPotential& potential,
     settings.energy_floor = options.energy_floor_per_particle * static_cast<double>(packing.size());
 
   const FireResult fire = fire_minimise(x, packing.dimension, energy_and_forces, settings, on_step);
-  for (std::size_t k = 0; k < x.size(); ++k) packing.positions[k] = wrap_into_box(x[k], packing.box[k % packing.dimension]);
+  packing.positions = x;
+  for (std::size_t i = 0; i < packing.size(); ++i) packing.boundary.wrap(packing.box, &packing.positions[i * packing.dimension]);
 
   SoftMinimisation result;
   result.outcome = fire.outcome;
   result.iterations = fire.iterations;
-  result.energy_per_particle = fire.energy / static_cast<double>(packing.size());
+  const double n = static_cast<double>(packing.size());
+  result.energy_per_particle = last.energy / n;
+  result.gravitational_energy_per_particle = last.gravitational_energy / n;
   result.pressure = system.pressure(last);
+  result.wall_forces = last.wall_forces;
+  result.wall_pressures = system.wall_pressures(last);
+  result.wall_contacts = last.wall_contacts;
   result.max_force = fire.max_force / force_unit;
   result.overlapping_pairs = last.overlapping_pairs;
   result.list_builds = system.list_builds();

@@ -36,9 +36,10 @@ inline RattlerRule rattler_rule_named(const std::string& name) {
                                                       {rattler_rule_name(RattlerRule::iterative), RattlerRule::iterative}});
 }
 
-// The analyses that assume a periodic box (fabric and g(r) divide by the box volume, the radical
-// tessellation is periodic) refuse a packing with walls or a container, as `hardpack analyze` skips
-// their sections: a ValidationError naming the class.
+// The analyses that assume a periodic box (fabric and g(r) divide by the box volume) refuse a packing
+// with walls or a container, as `hardpack analyze` skips their sections: a ValidationError naming the
+// class. Triclinic refuses too: on a walled packing `analyze` takes the inner region's cells, which
+// the Python class does not select yet.
 inline void require_periodic(const Packing& packing, const std::string& analysis) {
   if (!packing.boundary.fully_periodic(packing.dimension))
     throw ValidationError(analysis + ": assumes a periodic box; the packing has walls or a container (not yet supported; "

@@ -33,7 +33,6 @@ struct Voronoi : AnalysisResults {
 };
 
 py::dict voronoi_results(Voronoi& self, const PythonPacking& packing) {
-  require_periodic(packing.packing, "Voronoi");
   VoronoiResult computed;
   {
     py::gil_scoped_release release;

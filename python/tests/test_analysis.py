@@ -165,13 +165,14 @@ def test_certify_as_the_cli(packing_3d_path, tmp_path):
 
 
 def test_periodic_only_analyses_refuse_walls_as_analyze_skips_them():
-    """Fabric and g(r) divide by the box volume and the tessellation is periodic: for a walled packing
-    they raise, as `hardpack analyze` skips their sections; contacts use the container's volume."""
+    """Fabric and g(r) divide by the box volume: for a walled packing they raise, as `hardpack analyze`
+    skips their sections (Triclinic too: analyze takes the inner region's cells); contacts use the
+    container's volume."""
     positions = np.array([[3, 3, 0.5], [3, 3, 1.5], [3, 3, 2.5]])
     walled = hardpack.Packing(positions, [0.5] * 3, (6.0, 6.0, 10.0), periodic=(False, False, False),
                               container={"type": "cylinder", "axis": "z", "radius": 3})
     for computation in (analysis.Fabric(), analysis.RadialDistribution(), analysis.ModifiedRadialDistribution(),
-                        analysis.Voronoi(), analysis.Triclinic()):
+                        analysis.Triclinic()):
         with pytest.raises(hardpack.ValidationError, match=type(computation).__name__ + ": assumes a periodic box"):
             computation.compute(walled)
     contacts = analysis.Contacts(tolerance=1e-9).compute(walled)
@@ -180,3 +181,14 @@ def test_periodic_only_analyses_refuse_walls_as_analyze_skips_them():
     assert contacts.nu == pytest.approx(1 / 180, rel=1e-15)
     assert contacts.nu_r == pytest.approx(1 / 180, rel=1e-15)
     assert contacts.nu_star == pytest.approx(0, abs=1e-17)
+
+
+def test_voronoi_cells_are_bounded_by_the_walls():
+    """Three unit spheres stacked at z = 0.5, 1.5, 2.5 in a 6 x 6 x 10 box walled on every axis: the
+    radical planes are z = 1 and z = 2 and the walls close the cells, so the volumes are 36, 36 and
+    36 x 8, and they tile the box."""
+    positions = np.array([[3, 3, 0.5], [3, 3, 1.5], [3, 3, 2.5]])
+    walled = hardpack.Packing(positions, [0.5] * 3, (6.0, 6.0, 10.0), periodic=(False, False, False))
+    cells = analysis.Voronoi().compute(walled)
+    np.testing.assert_allclose(cells.volume, [36, 36, 288], rtol=1e-13)
+    assert cells.total_volume == pytest.approx(360, rel=1e-13)
