@@ -66,9 +66,11 @@ LsCheckpoint checkpoint_from_json(const json& document, const Scene& scene) {
   const ObjectReader state(document, "state");
   const bool walled = !scene.boundary.fully_periodic(scene.dimension);
   state.allow_only({"stage", "positions", "velocities", "scale", "time", "stage_time", "collisions", "events",
-                    "stage_collisions", "windows", "reduced_pressure", "virial_sum", "kinetic_energy_integral", "wall_impulse"});
-  if (!walled && state.find("wall_impulse"))
-    throw ValidationError(state.path_of("wall_impulse") + ": only a scene with walls or a container has it");
+                    "stage_collisions", "windows", "reduced_pressure", "virial_sum", "kinetic_energy_integral", "wall_impulse",
+                    "wall_pressure"});
+  for (const char* key : {"wall_impulse", "wall_pressure"})
+    if (!walled && state.find(key))
+      throw ValidationError(state.path_of(key) + ": only a scene with walls or a container has it");
   LsCheckpoint checkpoint;
   const bool nve = scene.protocol == Scene::ProtocolKind::nve;
   // linear_programming: the finish was interrupted; the state is the compression's end, from which
@@ -106,7 +108,10 @@ LsCheckpoint checkpoint_from_json(const json& document, const Scene& scene) {
   checkpoint.reduced_pressure = number("reduced_pressure", at_least(0));
   checkpoint.virial_sum = number("virial_sum", at_least(0));
   checkpoint.kinetic_energy_integral = number("kinetic_energy_integral", at_least(0));
-  if (walled) checkpoint.wall_impulse = number("wall_impulse", at_least(0));
+  if (walled) {
+    checkpoint.wall_impulse = number("wall_impulse", at_least(0));
+    checkpoint.wall_pressure = number("wall_pressure", at_least(0));
+  }
   checkpoint.collisions = counter("collisions", 0);
   checkpoint.events = counter("events", checkpoint.collisions);
   checkpoint.stage_collisions = counter("stage_collisions", 0);

@@ -107,6 +107,7 @@ class LsRun {
       // Points inside the walls and the container: random insertion of particles of radius 0.
       state_.positions = insert_at_random(scene_, std::vector<double>(n_, 0.0), lengths_);
       state_.wall_impulse = 0;
+      state_.wall_pressure = 0;
     } else {
       state_.positions.resize(n_ * Dim);
       RandomEngine position_engine = make_engine(scene_.seed, RandomStream::positions);
@@ -199,7 +200,7 @@ class LsRun {
     last_kinetic_integral_ = md.kinetic_energy_integral();
     if constexpr (walled) {
       last_wall_impulse_ = md.wall_impulse();
-      wall_pressure_ = wall_pressure(last_wall_impulse_, last_kinetic_integral_);
+      state_.wall_pressure = wall_pressure(last_wall_impulse_, last_kinetic_integral_);
     }
     engine_bytes_ = static_cast<double>(md.bytes());
     return md.reduced_pressure();
@@ -326,7 +327,7 @@ class LsRun {
       state_.reduced_pressure = reduced_pressure(state_.virial_sum, state_.kinetic_energy_integral);
       if constexpr (walled) {
         *state_.wall_impulse += last_wall_impulse_;
-        wall_pressure_ = wall_pressure(*state_.wall_impulse, state_.kinetic_energy_integral);
+        state_.wall_pressure = wall_pressure(*state_.wall_impulse, state_.kinetic_energy_integral);
       }
     } else {
       state_.reduced_pressure = pressure;
@@ -376,7 +377,7 @@ class LsRun {
       result.measured_time = measured_time_;
       result.collision_rate = 2.0 * static_cast<double>(measured_collisions_) / (static_cast<double>(n_) * measured_time_);
     }
-    if constexpr (walled) result.wall_pressure = wall_pressure_;
+    if constexpr (walled) result.wall_pressure = state_.wall_pressure;
     result.checkpoint = state_;
     result.engine_bytes = engine_bytes_;
     return result;
@@ -399,7 +400,7 @@ class LsRun {
   const void* last_engine_ = nullptr;
   std::uint64_t collisions_before_ = 0, events_before_ = 0;
   double last_virial_ = 0, last_kinetic_integral_ = 0;
-  double last_wall_impulse_ = 0, wall_pressure_ = 0;  // with walls: of the last window (NVE: of the measurement)
+  double last_wall_impulse_ = 0;  // with walls: of the last window
   double measured_time_ = 0;
   std::uint64_t measured_collisions_ = 0;
   double engine_bytes_ = 0;
@@ -446,6 +447,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LsCheckpoint, stage, positions, velocities, s
 nlohmann::json checkpoint_to_json(const LsCheckpoint& checkpoint) {
   nlohmann::json out = checkpoint;
   if (checkpoint.wall_impulse) out["wall_impulse"] = *checkpoint.wall_impulse;  // walled scenes only
+  if (checkpoint.wall_pressure) out["wall_pressure"] = *checkpoint.wall_pressure;
   return out;
 }
 

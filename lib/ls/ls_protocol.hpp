@@ -66,6 +66,9 @@ struct LsCheckpoint {
   double virial_sum = 0, kinetic_energy_integral = 0;  // NVE measurement accumulators
   // With walls or a container only: the walls' impulse per unit mass over the NVE measurement.
   std::optional<double> wall_impulse;
+  // With walls or a container only: the walls' reduced pressure of the last window (NVE: of the
+  // measurement), as reduced_pressure, so that a run resumed in its finish still reports it.
+  std::optional<double> wall_pressure;
 };
 
 nlohmann::json checkpoint_to_json(const LsCheckpoint& checkpoint);
@@ -78,7 +81,7 @@ nlohmann::json checkpoint_to_json(const LsCheckpoint& checkpoint);
 // times, pressure and the NVE accumulators finite and >= 0; integer counters with
 // stage_collisions <= collisions <= events and windows a multiple of ls_windows_per_checkpoint (the only
 // windows that write checkpoints); with walls or a container, every particle inside them at its radius
-// (Boundary::penetrates within 1e-9 of it) and wall_impulse finite and >= 0, which a periodic
+// (Boundary::penetrates within 1e-9 of it) and wall_impulse and wall_pressure finite and >= 0, which a periodic
 // scene's checkpoint does not have. Throws ValidationError naming the key, e.g. "state.positions[12]".
 LsCheckpoint checkpoint_from_json(const nlohmann::json& state, const Scene& scene);
 
