@@ -46,9 +46,12 @@ enum class JammingFinish { none, slow_compression, linear_programming };
 // slow_compression: the programs grow faster than N (3D, CPU: N = 1000 6 s, N = 2000 104 s, N = 1e4
 // more than 6 minutes for the first program alone).
 inline constexpr std::size_t linear_programming_finish_up_to = 2000;
-// The default finish of an ls scene of `count` particles, in any boundary (the programs take walls and
-// containers as fixed constraints, jamming/sequential_lp_jamming.hpp).
-JammingFinish default_jamming_finish(std::size_t count);
+// The default finish of an ls scene of `count` particles. The programs take planar walls and containers
+// as fixed constraints (jamming/sequential_lp_jamming.hpp), but a container's curved wall makes them
+// converge slowly (measured: 3D N = 2000 in a cylinder from LS at p = 1e12, 81 programs in 17 min with
+// the growth still 3e-7), so with a container (`has_container`) the default is slow_compression at
+// every size; linear_programming stays available.
+JammingFinish default_jamming_finish(std::size_t count, bool has_container);
 // The finish's name in scene files: "none", "slow_compression", "linear_programming".
 std::string jamming_finish_name(JammingFinish finish);
 
