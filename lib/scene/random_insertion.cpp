@@ -28,17 +28,18 @@ std::string packing_fraction_key(const Scene& scene) {
 class InsertionGrid {
  public:
   InsertionGrid(const Boundary& boundary, const std::vector<double>& box, double largest_diameter)
-      : boundary_(boundary), box_(box) {
+      : boundary_(boundary), box_(box), points_(!(largest_diameter > 0)) {
     std::size_t total = 1;
     for (std::size_t a = 0; a < box.size(); ++a) {
-      // Points (radius 0, the LS start) overlap nothing: one cell.
-      cells_[a] = largest_diameter > 0 ? std::max(1, static_cast<int>(std::min(box[a] / largest_diameter, 1e3))) : 1;
+      // Points (radius 0, the LS start) overlap nothing: one cell, never searched.
+      cells_[a] = points_ ? 1 : std::max(1, static_cast<int>(std::min(box[a] / largest_diameter, 1e3)));
       total *= cells_[a];
     }
     members_.resize(total);
   }
 
   bool overlaps(const double* x, double r, const std::vector<double>& positions, const std::vector<double>& radii) const {
+    if (points_) return false;  // a distance below r_i + r_j = 0 cannot occur: the search would be O(N^2) for nothing
     const int d = static_cast<int>(box_.size());
     // The distinct cells adjacent along each axis (its own included): wrapped along a periodic axis,
     // cut at a walled one's ends.
@@ -88,6 +89,7 @@ class InsertionGrid {
 
   const Boundary& boundary_;
   const std::vector<double>& box_;
+  const bool points_;  // every radius 0
   int cells_[3] = {1, 1, 1};
   std::vector<std::vector<std::uint32_t>> members_;
 };
