@@ -1,7 +1,5 @@
 #include "core/packing.hpp"
 
-#include "core/geometry.hpp"
-
 namespace hardpack {
 
 double Packing::box_volume() const {
@@ -12,7 +10,7 @@ double Packing::box_volume() const {
 
 double Packing::packing_fraction() const {
   double occupied = 0.0;
-  for (double r : radii) occupied += ball_volume(dimension, r);
+  for (double r : radii) occupied += particle_volume(shape, dimension, r);
   return occupied / boundary.container_volume(box);
 }
 

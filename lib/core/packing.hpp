@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/boundary.hpp"
+#include "core/particle_shape.hpp"
 
 namespace hardpack {
 
@@ -13,11 +14,13 @@ struct Packing {
   std::vector<double> positions;  // size() * dimension, particle-major, wrapped into [0, L) along periodic axes
   std::vector<double> radii;      // final radii, one per particle
   Boundary boundary;              // periodic in every direction unless set (core/boundary.hpp)
+  ParticleShape shape;            // spheres unless set (core/particle_shape.hpp)
+  std::vector<double> orientations;  // size() * orientation_width(shape, dimension), particle-major; empty for spheres
 
   std::size_t size() const { return radii.size(); }
   const double* position(std::size_t i) const { return positions.data() + i * dimension; }
   double box_volume() const;
-  double packing_fraction() const;  // particle volume / boundary.container_volume(box)
+  double packing_fraction() const;  // sum of particle_volume(shape) / boundary.container_volume(box)
   double mean_diameter() const;  // number mean of 2 r_i
 };
 
