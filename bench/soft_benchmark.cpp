@@ -5,7 +5,8 @@
 // The common problem: 3D monodisperse spheres (sigma = 1, mass 1) at random centres at phi = 0.70,
 // harmonic V = (eps/2)(1 - r/sigma)^2. LAMMPS gets V and -dV/dr tabulated at 20000 points
 // (pair_style table spline), the max norm (largest force vector on an atom), FIRE with semi-implicit
-// Euler, dmax 0.1 and dt_max = 10 dt = 0.4; hardpack runs twice, at its bound (0.8 * 2 / omega_max of the
+// Euler, dmax 0.1, neighbour skin 0.1 and dt_max = 10 dt = 0.4; hardpack (the same FIRE 2.0 steps, skin 0.2)
+// runs twice, at its bound (0.8 * 2 / omega_max of the
 // start) and at 0.4. A tabulated force
 // is good to ~1e-10 of F_0 near contact, so the tolerance is 1e-10 F_0, not the onset's 1e-14.
 #include <cmath>
@@ -139,14 +140,16 @@ void print_minimisation_rows(std::size_t count) {
     const soft::SoftMinimisation ours = soft::minimise_soft(packing, {1.0, 2.0}, options);
     const std::string dt_max = max_time_step > 0 ? format_number("%.2g", max_time_step) : "bound";
     if (!lammps.ran) {
-      print_row({std::to_string(count), dt_max, std::to_string(ours.iterations), format_number("%.2f", ours.seconds),
-                 format_number("%.6e", ours.energy_per_particle), lammps.failure, "", "", "", ""});
+      print_row({std::to_string(count), dt_max, std::to_string(ours.iterations), std::to_string(ours.list_builds),
+                 format_number("%.2f", ours.seconds), format_number("%.6e", ours.energy_per_particle), lammps.failure, "", "", "", "", ""});
       continue;
     }
-    print_row({std::to_string(count), dt_max, std::to_string(ours.iterations), format_number("%.2f", ours.seconds),
-               format_number("%.6e", ours.energy_per_particle), std::to_string(lammps.iterations),
+    print_row({std::to_string(count), dt_max, std::to_string(ours.iterations), std::to_string(ours.list_builds),
+               format_number("%.2f", ours.seconds), format_number("%.6e", ours.energy_per_particle), std::to_string(lammps.iterations),
                format_number("%.2f", lammps.cpu), format_number("%.6e", lammps.energy_per_particle),
-               format_number("%.2g", lammps.max_force), format_number("%.2f", lammps.cpu / ours.seconds)});
+               format_number("%.2g", lammps.max_force), format_number("%.2f", lammps.cpu / ours.seconds),
+               format_number("%.2f", (lammps.cpu / static_cast<double>(lammps.iterations)) /
+                                         (ours.seconds / static_cast<double>(ours.iterations)))});
   }
 }
 
@@ -170,8 +173,8 @@ void print_soft_benchmark(bool quick, bool large) {
   std::printf("FIRE from random centres at phi = %.2f, 3D monodisperse, harmonic, to the largest force below %.0e eps/sigma; "
               "LAMMPS: min_style fire on pair_style table (%d points), the same start. CPU seconds.\n\n",
               start_packing_fraction, force_tolerance, table_points);
-  print_header({"N", "hardpack dt_max", "hardpack iterations", "hardpack s", "hardpack E/N", "LAMMPS iterations", "LAMMPS s", "LAMMPS E/N",
-                "LAMMPS max force", "LAMMPS / hardpack time"});
+  print_header({"N", "hardpack dt_max", "hardpack iterations", "hardpack list builds", "hardpack s", "hardpack E/N", "LAMMPS iterations", "LAMMPS s", "LAMMPS E/N",
+                "LAMMPS max force", "LAMMPS / hardpack time", "LAMMPS / hardpack time per iteration"});
   print_minimisation_rows(1000);
   if (!quick) print_minimisation_rows(10000);
   std::printf("\nJamming onset by bisection (the soft protocol's defaults: harmonic, V/N window 1e-16, force "

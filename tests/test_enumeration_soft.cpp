@@ -100,3 +100,11 @@ TEST_CASE("soft onsets of 6 disks: the jammed classes are LS's isostatic classes
   CHECK(soft_jammed_trials * 10 >= soft.trials.size() * 7);  // most soft onsets are jammed packings
   CHECK(largest_frequency_difference > 5);  // the protocols reach the packings with different probabilities
 }
+
+TEST_CASE("enumeration refuses a soft scene under gravity, naming protocol.gravity") {
+  const nlohmann::json scene = {{"dimension", 2},
+                                {"particles", {{"count", 6}}},
+                                {"box", {{"periodic", {true, false}}}},
+                                {"protocol", {{"type", "soft"}, {"gravity", 0.01}}}};
+  CHECK_THROWS_WITH_AS(validate_enumeration_scene(parse_scene(scene)), doctest::Contains("protocol.gravity"), ValidationError);
+}

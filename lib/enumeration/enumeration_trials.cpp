@@ -15,6 +15,9 @@ namespace hardpack {
 void validate_enumeration_scene(const Scene& scene) {
   if (scene.protocol == Scene::ProtocolKind::nve)
     throw ValidationError("protocol.type: enumeration needs a protocol that jams (\"ls\", \"mc\" or \"soft\"), got \"nve\"");
+  if (scene.protocol == Scene::ProtocolKind::soft && scene.soft.gravity > 0)
+    throw ValidationError("protocol.gravity: enumeration needs the soft protocol's jamming onset; under gravity it runs one "
+                          "minimisation instead");
   if (scene.count < enumeration_min_particles || scene.count > enumeration_max_particles)
     throw ValidationError("particles.count: enumeration needs " + std::to_string(enumeration_min_particles) + " to " +
                           std::to_string(enumeration_max_particles) + " particles, got " + std::to_string(scene.count));

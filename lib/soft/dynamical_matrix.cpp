@@ -58,7 +58,7 @@ Eigen::MatrixXd dynamical_matrix(const Packing& packing, const SoftPotential& po
                                std::to_string(pair.j) + " have coincident centres (no direction)");
     const double overlap = 1 - pair.r / pair.sigma;
     const double radial = pair_radial_stiffness(potential, overlap, pair.sigma);
-    const double tangential = -pair_interaction(potential, overlap, pair.sigma).force / pair.r;  // V' / r
+    const double tangential = -pair_interaction(potential, overlap, 1 / pair.sigma).force / pair.r;  // V' / r
     const Eigen::Index i = row[pair.i], j = row[pair.j];
     for (int a = 0; a < d; ++a)
       for (int b = 0; b < d; ++b) {

@@ -28,21 +28,38 @@ void check_settings(const FireSettings& s) {
   if (s.max_iterations == 0) throw std::invalid_argument("FIRE: max_iterations must be > 0");
 }
 
-double dot(const std::vector<double>& a, const std::vector<double>& b) {
-  double sum = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) sum += a[k] * b[k];
-  return sum;
+// The sums one pass over forces and velocities gives: F . v, |v|^2, |F|^2 and the largest block
+// norms (squared) of F and v.
+struct Sums {
+  double power = 0, velocity_squared = 0, force_squared = 0, max_force_squared = 0, max_velocity_squared = 0;
+};
+
+template <int Block>
+Sums sums_of(const std::vector<double>& forces, const std::vector<double>& velocities) {
+  Sums sums;
+  for (std::size_t first = 0; first < forces.size(); first += Block) {
+    double f2 = 0, v2 = 0;
+    for (int a = 0; a < Block; ++a) {
+      const double f = forces[first + a], v = velocities[first + a];
+      sums.power += f * v;
+      f2 += f * f;
+      v2 += v * v;
+    }
+    sums.force_squared += f2;
+    sums.velocity_squared += v2;
+    sums.max_force_squared = std::max(sums.max_force_squared, f2);
+    sums.max_velocity_squared = std::max(sums.max_velocity_squared, v2);
+  }
+  return sums;
 }
 
-// Largest Euclidean norm over blocks of block_size entries.
-double max_block_norm(const std::vector<double>& values, int block_size) {
-  double largest = 0;
-  for (std::size_t first = 0; first < values.size(); first += block_size) {
-    double sum = 0;
-    for (int a = 0; a < block_size; ++a) sum += values[first + a] * values[first + a];
-    largest = std::max(largest, sum);
+Sums sums_of(int block_size, const std::vector<double>& forces, const std::vector<double>& velocities) {
+  switch (block_size) {
+    case 1: return sums_of<1>(forces, velocities);
+    case 2: return sums_of<2>(forces, velocities);
+    case 3: return sums_of<3>(forces, velocities);
   }
-  return std::sqrt(largest);
+  throw std::invalid_argument("FIRE: blocks of 1, 2 or 3 coordinates, got " + std::to_string(block_size));
 }
 
 }  // namespace
@@ -60,14 +77,16 @@ const char* fire_outcome_name(FireOutcome outcome) {
 FireResult fire_minimise(std::vector<double>& x, int block_size, const EnergyAndForces& energy_and_forces,
                          const FireSettings& settings, const std::function<void(const FireStep&)>& on_step) {
   check_settings(settings);
-  if (block_size <= 0 || x.size() % block_size != 0)
-    throw std::invalid_argument("FIRE: the coordinates do not divide into blocks of " + std::to_string(block_size));
+  if (block_size < 1 || block_size > 3 || x.size() % block_size != 0)
+    throw std::invalid_argument("FIRE: the coordinates do not divide into blocks of " + std::to_string(block_size) + " (1 to 3)");
   std::vector<double> forces, velocities(x.size(), 0.0);
   FireResult result;
+  Sums sums;
   // Evaluates at x; true when that ends the minimisation (result.outcome set).
   const auto evaluate_and_stop = [&] {
     result.energy = energy_and_forces(x, forces);
-    result.max_force = max_block_norm(forces, block_size);
+    sums = sums_of(block_size, forces, velocities);
+    result.max_force = std::sqrt(sums.max_force_squared);
     if (result.max_force < settings.force_tolerance)
       result.outcome = FireOutcome::converged;
     else if (result.energy < settings.energy_floor)
@@ -80,12 +99,15 @@ FireResult fire_minimise(std::vector<double>& x, int block_size, const EnergyAnd
 
   double dt = settings.time_step, mixing = settings.mixing_start;
   std::size_t downhill_run = 0, uphill_run = 0;
-  double power = 0;  // F . v; v = 0 at the start
   for (std::size_t iteration = 1; iteration <= settings.max_iterations; ++iteration) {
     if (iteration % 256 == 0) throw_if_interrupted("the soft-sphere minimisation");
-    if (power > 0) {
+    const bool downhill = sums.power > 0;  // v = 0 at the start: uphill
+    double keep = 1, steer = 0;            // the mixing v <- keep v + steer F of a downhill step
+    if (downhill) {
       ++downhill_run;
       uphill_run = 0;
+      keep = 1 - mixing;
+      steer = sums.force_squared > 0 ? mixing * std::sqrt(sums.velocity_squared / sums.force_squared) : 0;
       if (downhill_run > static_cast<std::size_t>(settings.delay)) {
         dt = std::min(dt * settings.time_step_growth, settings.max_time_step);
         mixing *= settings.mixing_shrink;
@@ -100,26 +122,29 @@ FireResult fire_minimise(std::vector<double>& x, int block_size, const EnergyAnd
         if (dt * settings.time_step_shrink >= settings.min_time_step) dt *= settings.time_step_shrink;
         mixing = settings.mixing_start;
       }
-      for (std::size_t k = 0; k < x.size(); ++k) {
-        x[k] -= 0.5 * dt * velocities[k];
-        velocities[k] = 0;
+      // Half a step back, v = 0, and the forces there (the first iteration is already at rest).
+      if (sums.velocity_squared > 0) {
+        for (std::size_t k = 0; k < x.size(); ++k) {
+          x[k] -= 0.5 * dt * velocities[k];
+          velocities[k] = 0;
+        }
+        result.energy = energy_and_forces(x, forces);
+        sums = sums_of(block_size, forces, velocities);
       }
     }
-
-    for (std::size_t k = 0; k < x.size(); ++k) velocities[k] += dt * forces[k];
-    const double force_norm = std::sqrt(dot(forces, forces));
-    if (force_norm > 0) {
-      const double ratio = mixing * std::sqrt(dot(velocities, velocities)) / force_norm;
-      for (std::size_t k = 0; k < x.size(); ++k) velocities[k] = (1 - mixing) * velocities[k] + ratio * forces[k];
+    // The step's dt is cut so that the velocity before the kick (dt F after a reset) moves no block
+    // farther than max_displacement.
+    const double fastest = downhill ? std::sqrt(sums.max_velocity_squared) : dt * std::sqrt(sums.max_force_squared);
+    const double step = fastest * dt > settings.max_displacement ? settings.max_displacement / fastest : dt;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      const double kicked = velocities[k] + step * forces[k];
+      velocities[k] = keep * kicked + steer * forces[k];
+      x[k] += step * velocities[k];
     }
-    const double fastest = max_block_norm(velocities, block_size);
-    const double move = fastest * dt > settings.max_displacement ? settings.max_displacement / fastest : dt;
-    for (std::size_t k = 0; k < x.size(); ++k) x[k] += move * velocities[k];
 
     const bool stop = evaluate_and_stop();
     result.iterations = iteration;
-    power = dot(forces, velocities);
-    if (on_step) on_step({iteration, result.energy, result.max_force, move, power});
+    if (on_step) on_step({iteration, result.energy, result.max_force, step, sums.power});
     if (stop) return result;
   }
   result.outcome = FireOutcome::iteration_limit;

@@ -1,13 +1,16 @@
 #pragma once
-// FIRE 2.0 energy minimisation (Guénolé, Nöhring, Vaid, Houllé, Xie, Prakash & Bitzek, Comput. Mater.
-// Sci. 175, 109584 (2020), Algorithm 2; FIRE: Bitzek et al., PRL 97, 170201 (2006)), unit masses.
-// Each iteration, with P = F . v:
-//   P > 0: after more than `delay` such steps in a row, dt <- min(dt f_inc, dt_max), a <- a f_a;
+// FIRE 2.0 energy minimisation (Guenole, Noehring, Vaid, Houlle, Xie, Prakash & Bitzek, Comput. Mater.
+// Sci. 175, 109584 (2020), Algorithm 2; FIRE: Bitzek et al., PRL 97, 170201 (2006)), unit masses, in
+// the form of its authors' LAMMPS implementation (min_style fire, integrator eulerimplicit,
+// halfstepback yes, initialdelay yes). Each iteration, with P = F . v at the current state:
+//   P > 0: keep = 1 - a, steer = a |v| / |F| (this v, before the kick); after more than `delay` such
+//     steps in a row, dt <- min(dt f_inc, dt_max), a <- a f_a;
 //   P <= 0 (uphill): stop after max_uphill such steps in a row; unless within the first `delay`
 //     iterations (the initial delay), dt <- dt f_dec while that stays >= dt_min, and a <- a_start;
-//     then x <- x - dt v / 2 (half a step back) and v <- 0;
-//   semi-implicit Euler: v <- v + dt F, then the mixing v <- (1 - a) v + a |v| F / |F|, then
-//     x <- x + dt v, with dt for that move cut so that no block moves farther than max_displacement.
+//     then x <- x - dt v / 2 (half a step back), v <- 0 and F is evaluated there;
+//   the step dt' = dt, cut so that the velocity before the kick (dt F after a reset) moves no block
+//   farther than max_displacement; semi-implicit Euler with the mixing of a downhill step:
+//     v <- keep (v + dt' F) + steer F,  x <- x + dt' v.
 // Converged when the largest block force norm (a block: one particle's coordinates) is below
 // force_tolerance. The energy floor ends a minimisation whose energy falls below it (for the jamming
 // onset: a state that unjams). A step is "downhill" when the power P at its end is positive.
@@ -54,7 +57,7 @@ struct FireResult {
 // Energy at x, with -grad E written to forces (resized to x's size).
 using EnergyAndForces = std::function<double(const std::vector<double>& x, std::vector<double>& forces)>;
 
-// Minimises from x (updated in place) in blocks of block_size coordinates. Polls the interrupt every
+// Minimises from x (updated in place) in blocks of block_size (1 to 3) coordinates. Polls the interrupt every
 // 256 iterations and throws Interrupted (core/interrupt.hpp). Throws std::invalid_argument for
 // settings out of range.
 FireResult fire_minimise(std::vector<double>& x, int block_size, const EnergyAndForces& energy_and_forces,

@@ -34,14 +34,22 @@ SoftMinimisation minimise_soft(Packing& packing, const SoftPotential& potential,
   };
   std::vector<double> x = packing.positions;
   // Semi-implicit Euler is stable for dt < 2 / omega_max: dt_max is a fraction of that, omega_max^2
-  // bounded at the start (later overlaps grow or shrink little within a minimisation).
-  const double stiffness = system.stiffness_bound(x);
+  // bounded at the start (later overlaps grow or shrink little within a minimisation). A start without
+  // overlaps (a dilute one, e.g. under gravity) takes the bound of the contacts to come: a particle of
+  // the smallest radius with the kissing number (6 in 2D, 12 in 3D) of equal partners at an overlap
+  // u <= 1, where k_radial <= (alpha - 1) epsilon / sigma^2 for alpha >= 2 (u = 0.01 below that).
+  double stiffness = system.stiffness_bound(x);
+  if (!(stiffness > 0)) {
+    const double smallest = 2 * *std::min_element(packing.radii.begin(), packing.radii.end());
+    const double overlap = potential.alpha >= 2 ? 1.0 : 0.01;
+    stiffness = 2 * (packing.dimension == 2 ? 6 : 12) * pair_radial_stiffness(potential, overlap, smallest);
+  }
   FireSettings settings;
   settings.force_tolerance = options.force_tolerance * force_unit;
   if (options.max_time_step > 0)
     settings.max_time_step = options.max_time_step;
   else
-    settings.max_time_step = stiffness > 0 ? options.stable_fraction * 2 / std::sqrt(stiffness) : 1.0;
+    settings.max_time_step = options.stable_fraction * 2 / std::sqrt(stiffness);
   settings.time_step = settings.max_time_step / 10;
   settings.min_time_step = 0.02 * settings.time_step;
   settings.max_displacement = options.max_displacement * mean_diameter;

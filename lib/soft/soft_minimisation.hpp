@@ -24,7 +24,10 @@ struct SoftMinimisationOptions {
   // > 0: dt_max itself (time units sqrt(m / epsilon) <sigma>, m = 1) instead of the bound above, e.g.
   // LAMMPS's for a like-for-like comparison (bench soft); 0: the bound.
   double max_time_step = 0;
-  double skin = 0.1;                      // Verlet skin, in mean diameters
+  // Verlet skin, in mean diameters. From a random start (3D N = 1000, bench soft) 0.1 rebuilt the list
+  // every 15 iterations, 0.2 every 30: 25 % less CPU; near onset (no rebuilds) 0.2 costs 18 % more
+  // per iteration than 0.1 (the listed pairs that do not overlap), 0.3 28 %.
+  double skin = 0.2;
   double max_displacement = 0.1;          // per particle and step, in mean diameters
   // Stop once the energy per particle is below this, in epsilon (the onset's unjammed test); 0: never.
   // Refused with gravity (the floor is on the elastic energy, which gravity keeps from vanishing).

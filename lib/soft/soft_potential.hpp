@@ -16,14 +16,15 @@ struct SoftPotential {
 // Throws std::invalid_argument naming the field unless epsilon > 0 and alpha > 1, both finite.
 void check_soft_potential(const SoftPotential& potential);
 
-// Energy and force magnitude of one overlapping pair, from its overlap u = 1 - r / sigma_ij in (0, 1].
+// Energy and force magnitude of one overlapping pair, from its overlap u = 1 - r / sigma_ij in (0, 1]
+// and 1 / sigma_ij (the hot loop keeps it per pair: no division here).
 struct PairInteraction {
   double energy;
   double force;
 };
 
-inline PairInteraction pair_interaction(const SoftPotential& potential, double overlap, double sigma) {
-  // The two published exponents without pow (the hot loop): u^1 and u^(3/2).
+inline PairInteraction pair_interaction(const SoftPotential& potential, double overlap, double inverse_sigma) {
+  // The two published exponents without pow: u^1 and u^(3/2).
   double power_minus_one;
   if (potential.alpha == 2)
     power_minus_one = overlap;
@@ -31,7 +32,7 @@ inline PairInteraction pair_interaction(const SoftPotential& potential, double o
     power_minus_one = overlap * std::sqrt(overlap);
   else
     power_minus_one = std::pow(overlap, potential.alpha - 1);
-  return {potential.epsilon / potential.alpha * power_minus_one * overlap, potential.epsilon / sigma * power_minus_one};
+  return {potential.epsilon / potential.alpha * power_minus_one * overlap, potential.epsilon * inverse_sigma * power_minus_one};
 }
 
 // d2V/dr2 of one overlapping pair, from its overlap u in (0, 1].

@@ -62,29 +62,37 @@ void SoftSystem::build_list(const std::vector<double>& positions) {
       if (packing_.boundary.clearance(packing_.box, packing_.position(i)) < packing_.radii[i] + skin_) near_walls_.push_back(i);
   pairs_.clear();
   for_each_pair_below_surface_gap(packing_, {skin_, 0}, [&](std::uint32_t i, std::uint32_t j, const double* s) {
-    ListedPair pair{i, j, packing_.radii[i] + packing_.radii[j], {0, 0, 0}};
+    ListedPair pair{i, j, {0, 0, 0}};
     // The search's separation through its image, as a whole number of box lengths on the unwrapped
     // positions: exact, so the pair's separation is formed from the positions alone afterwards.
     for (int a = 0; a < d; ++a) {
-      const double length = packing_.box[a];
-      pair.shift[a] = length * std::nearbyint((s[a] - (positions[j * d + a] - positions[i * d + a])) / length);
+      const double image = std::nearbyint((s[a] - (positions[j * d + a] - positions[i * d + a])) / packing_.box[a]);
+      if (std::abs(image) > 127)
+        throw std::invalid_argument("soft-sphere system: a pair meets through its image " + std::to_string(image) +
+                                    " box lengths away (box.lengths too short for the particles)");
+      pair.image[a] = static_cast<std::int8_t>(image);
     }
     pairs_.push_back(pair);
   });
   ++builds_;
 }
 
-// Calls visit(pair, s, r) for every listed pair closer than its contact distance.
+// Calls visit(pair, s, r, sigma) for every listed pair closer than its contact distance sigma.
 template <int Dim, class PairVisitor>
 void SoftSystem::for_each_overlap(const std::vector<double>& positions, PairVisitor&& visit) const {
+  const double* x = positions.data();
+  const double* radii = packing_.radii.data();
+  double box[Dim];
+  for (int a = 0; a < Dim; ++a) box[a] = packing_.box[a];
   for (const ListedPair& pair : pairs_) {
     double s[Dim];
     double r2 = 0;
     for (int a = 0; a < Dim; ++a) {
-      s[a] = positions[pair.j * Dim + a] - positions[pair.i * Dim + a] + pair.shift[a];
+      s[a] = x[pair.j * Dim + a] - x[pair.i * Dim + a] + pair.image[a] * box[a];
       r2 += s[a] * s[a];
     }
-    if (r2 < pair.sigma * pair.sigma) visit(pair, s, std::sqrt(r2));
+    const double sigma = radii[pair.i] + radii[pair.j];
+    if (r2 < sigma * sigma) visit(pair, s, std::sqrt(r2), sigma);
   }
 }
 
@@ -100,22 +108,33 @@ template <int Dim>
 SoftEvaluation SoftSystem::evaluate_in(const std::vector<double>& positions, std::vector<double>& forces) const {
   SoftEvaluation result;
   forces.assign(positions.size(), 0.0);
-  for_each_overlap<Dim>(positions, [&](const ListedPair& pair, const double* s, double r) {
-    const PairInteraction interaction = pair_interaction(potential_, 1 - r / pair.sigma, pair.sigma);
-    result.energy += interaction.energy;
-    result.virial += r * interaction.force;
-    ++result.overlapping_pairs;
+  double* force = forces.data();
+  double energy = 0, virial = 0;
+  std::size_t overlapping = 0;
+  for_each_overlap<Dim>(positions, [&](const ListedPair& pair, const double* s, double r, double sigma) {
+    ++overlapping;
     // A pair at r = 0 (coincident centres) has no direction: it is pushed apart by the other pairs.
-    if (r == 0) return;
-    const double scale = interaction.force / r;
+    if (r == 0) {
+      energy += pair_interaction(potential_, 1, 1 / sigma).energy;
+      return;
+    }
+    // One division gives 1 / sigma and 1 / r.
+    const double inverse_product = 1 / (sigma * r);
+    const PairInteraction interaction = pair_interaction(potential_, 1 - r * r * inverse_product, r * inverse_product);
+    energy += interaction.energy;
+    virial += r * interaction.force;
+    const double scale = interaction.force * sigma * inverse_product;  // f / r
     for (int a = 0; a < Dim; ++a) {
-      forces[pair.i * Dim + a] -= scale * s[a];
-      forces[pair.j * Dim + a] += scale * s[a];
+      force[pair.i * Dim + a] -= scale * s[a];
+      force[pair.j * Dim + a] += scale * s[a];
     }
   });
+  result.energy = energy;
+  result.virial = virial;
+  result.overlapping_pairs = overlapping;
   for_each_wall_overlap<Dim>(positions, [&](std::uint32_t i, const WallContact& contact) {
     const double r = packing_.radii[i];
-    const PairInteraction interaction = pair_interaction(potential_, -contact.relative_gap, r);
+    const PairInteraction interaction = pair_interaction(potential_, -contact.relative_gap, 1 / r);
     result.energy += interaction.energy;
     result.virial += r * (1 + contact.relative_gap) * interaction.force;
     result.wall_forces[contact.wall] += interaction.force;
@@ -133,18 +152,16 @@ SoftEvaluation SoftSystem::evaluate_in(const std::vector<double>& positions, std
 double SoftSystem::stiffness_bound(const std::vector<double>& positions) {
   if (list_is_stale(positions)) build_list(positions);
   std::vector<double> row(packing_.size(), 0.0);
-  const auto add = [&](const ListedPair& pair, const double*, double r) {
-    const double overlap = 1 - r / pair.sigma;
-    const double radial = pair_radial_stiffness(potential_, overlap, pair.sigma);
-    const double tangential = r > 0 ? pair_interaction(potential_, overlap, pair.sigma).force / r : 0;
-    row[pair.i] += 2 * (radial + tangential);
-    row[pair.j] += 2 * (radial + tangential);
+  const auto add = [&](const ListedPair& pair, const double*, double r, double sigma) {
+    const double radial = pair_radial_stiffness(potential_, 1 - r / sigma, sigma);
+    row[pair.i] += 2 * radial;
+    row[pair.j] += 2 * radial;
   };
   const auto add_wall = [&](std::uint32_t i, const WallContact& contact) {
     const double r = packing_.radii[i], overlap = -contact.relative_gap;
     double bound = pair_radial_stiffness(potential_, overlap, r);
     if (contact.wall == container_wall)
-      bound += pair_interaction(potential_, overlap, r).force / (packing_.boundary.container->radius - r * (1 + contact.relative_gap));
+      bound += pair_interaction(potential_, overlap, 1 / r).force / (packing_.boundary.container->radius - r * (1 + contact.relative_gap));
     row[i] += bound;
   };
   if (packing_.dimension == 2) {
@@ -160,8 +177,8 @@ double SoftSystem::stiffness_bound(const std::vector<double>& positions) {
 std::vector<OverlappingPair> SoftSystem::overlapping_pairs(const std::vector<double>& positions) {
   if (list_is_stale(positions)) build_list(positions);
   std::vector<OverlappingPair> found;
-  const auto keep = [&](const ListedPair& pair, const double* s, double r) {
-    OverlappingPair overlapping{pair.i, pair.j, pair.sigma, r, {0, 0, 0}};
+  const auto keep = [&](const ListedPair& pair, const double* s, double r, double sigma) {
+    OverlappingPair overlapping{pair.i, pair.j, sigma, r, {0, 0, 0}};
     for (int a = 0; a < packing_.dimension; ++a) overlapping.separation[a] = s[a];
     found.push_back(overlapping);
   };

@@ -60,11 +60,12 @@ class SoftSystem {
   // (resized to match) receive -grad V.
   SoftEvaluation evaluate(const std::vector<double>& positions, std::vector<double>& forces);
 
-  // A bound on the largest eigenvalue of the Hessian of V at positions (Gershgorin: the largest sum
-  // over a particle's overlapping pairs of 2 (k_radial + k_tangential), with k_radial = d2V/dr2 =
-  // (alpha - 1) (epsilon / sigma^2) u^(alpha - 2) and k_tangential = f / r, plus over its wall
-  // contacts k_radial (sigma = r_i) + f / (the container's radius - h), 0 for a plane). Zero without
-  // overlaps.
+  // A bound on the largest eigenvalue of the Hessian of V at positions: the largest sum over a
+  // particle's overlapping pairs of 2 k_radial, k_radial = d2V/dr2 = (alpha - 1) (epsilon / sigma^2)
+  // u^(alpha - 2), plus over its wall contacts k_radial (sigma = r_i) + f / (the container's radius -
+  // h), 0 for a plane. A pair's block is k_radial n n^T - (f / r) (I - n n^T) with f > 0 (repulsion),
+  // so the Hessian is below the radial parts' sum, whose largest eigenvalue block Gershgorin bounds
+  // by that sum (a container's tangential term f / |x| is positive and counted). Zero without overlaps.
   double stiffness_bound(const std::vector<double>& positions);
 
   // Every overlapping pair image at positions, in list order.
@@ -80,10 +81,11 @@ class SoftSystem {
   std::size_t listed_pairs() const { return pairs_.size(); }
 
  private:
+  // 12 bytes, so that the list of 3D N = 1e4 (~1e5 pairs) stays in a core's cache with the positions
+  // and forces; sigma_ij comes from the radii.
   struct ListedPair {
     std::uint32_t i, j;
-    double sigma;
-    double shift[3];  // s_ij = x_j - x_i + shift
+    std::int8_t image[3];  // s_ij = x_j - x_i + image[a] box[a]
   };
 
   bool list_is_stale(const std::vector<double>& positions) const;
