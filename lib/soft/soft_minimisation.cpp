@@ -2,14 +2,47 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <numeric>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "analysis/pair_search.hpp"
 #include "core/cpu_time.hpp"
 #include "core/geometry.hpp"
 #include "soft/soft_system.hpp"
 
 namespace hardpack::soft {
+namespace {
+
+// The particles in the order of a grid of cells about one mean diameter wide (the first axis
+// fastest), so that the two particles of a listed pair lie close in memory (LAMMPS sorts its atoms
+// likewise): at 3D N = 1e4 the pair loop's loads then mostly hit the first-level cache. Only the order
+// of the sums changes.
+std::vector<std::uint32_t> spatial_order(const Packing& packing) {
+  const int d = packing.dimension;
+  const double width = packing.mean_diameter();
+  std::vector<std::uint64_t> key(packing.size(), 0);
+  for (std::size_t i = 0; i < packing.size(); ++i) {
+    double x[3] = {0, 0, 0};
+    for (int a = 0; a < d; ++a) x[a] = packing.positions[i * d + a];
+    packing.boundary.wrap(packing.box, x);
+    std::uint64_t stride = 1;
+    for (int a = 0; a < d; ++a) {
+      const double cells = std::clamp(std::floor(packing.box[a] / width), 1.0, 1e5);
+      const double cell = std::isfinite(x[a]) ? std::clamp(std::floor(x[a] / packing.box[a] * cells), 0.0, cells - 1) : 0.0;
+      key[i] += static_cast<std::uint64_t>(cell) * stride;
+      stride *= static_cast<std::uint64_t>(cells);
+    }
+  }
+  std::vector<std::uint32_t> order(packing.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) { return key[i] < key[j]; });
+  return order;
+}
+
+}  // namespace
 
 SoftMinimisation minimise_soft(Packing& packing, const SoftPotential& potential, const SoftMinimisationOptions& options,
                                const std::function<void(const FireStep&)>& on_step) {
@@ -26,13 +59,21 @@ SoftMinimisation minimise_soft(Packing& packing, const SoftPotential& potential,
   const double mean_diameter = packing.mean_diameter();
   const double force_unit = potential.epsilon / mean_diameter;
 
-  SoftSystem system(packing, potential, options.skin * mean_diameter, options.gravity);
+  check_packing_arrays(packing, "soft minimisation");
+  const int d = packing.dimension;
+  const std::vector<std::uint32_t> order = spatial_order(packing);
+  Packing sorted = packing;  // particle k of sorted is order[k] of packing
+  for (std::size_t k = 0; k < packing.size(); ++k) {
+    sorted.radii[k] = packing.radii[order[k]];
+    for (int a = 0; a < d; ++a) sorted.positions[k * d + a] = packing.positions[order[k] * d + a];
+  }
+  SoftSystem system(sorted, potential, options.skin * mean_diameter, options.gravity);
   SoftEvaluation last;
   const EnergyAndForces energy_and_forces = [&](const std::vector<double>& x, std::vector<double>& forces) {
     last = system.evaluate(x, forces);
     return last.energy + last.gravitational_energy;
   };
-  std::vector<double> x = packing.positions;
+  std::vector<double> x = sorted.positions;
   // Semi-implicit Euler is stable for dt < 2 / omega_max: dt_max is a fraction of that, omega_max^2
   // bounded at the start (later overlaps grow or shrink little within a minimisation). A start without
   // overlaps (a dilute one, e.g. under gravity) takes the bound of the contacts to come: a particle of
@@ -58,7 +99,8 @@ SoftMinimisation minimise_soft(Packing& packing, const SoftPotential& potential,
     settings.energy_floor = options.energy_floor_per_particle * static_cast<double>(packing.size());
 
   const FireResult fire = fire_minimise(x, packing.dimension, energy_and_forces, settings, on_step);
-  packing.positions = x;
+  for (std::size_t k = 0; k < packing.size(); ++k)
+    for (int a = 0; a < d; ++a) packing.positions[order[k] * d + a] = x[k * d + a];
   for (std::size_t i = 0; i < packing.size(); ++i) packing.boundary.wrap(packing.box, &packing.positions[i * packing.dimension]);
 
   SoftMinimisation result;

@@ -65,7 +65,7 @@ void SoftSystem::build_list(const std::vector<double>& positions) {
     ListedPair pair{i, j, {0, 0, 0}};
     // The search's separation through its image, as a whole number of box lengths on the unwrapped
     // positions: exact, so the pair's separation is formed from the positions alone afterwards.
-    for (int a = 0; a < d; ++a) {
+    for (int a = 0; a < std::min(d, 3); ++a) {
       const double image = std::nearbyint((s[a] - (positions[j * d + a] - positions[i * d + a])) / packing_.box[a]);
       if (std::abs(image) > 127)
         throw std::invalid_argument("soft-sphere system: a pair meets through its image " + std::to_string(image) +
