@@ -31,7 +31,9 @@ target_link_libraries(hardpack_revision PUBLIC hardpack_base)
 target_link_libraries(hardpack_core PUBLIC hardpack_revision)
 hardpack_subsystem(scene DEPENDS hardpack_core)
 hardpack_subsystem(io DEPENDS hardpack_scene)
-hardpack_subsystem(analysis DEPENDS hardpack_core)
+# Particle shapes: their pair rules (contact scale, overlap, surface gap) and the dispatch on a ParticleShape.
+hardpack_subsystem(shapes DEPENDS hardpack_core)
+hardpack_subsystem(analysis DEPENDS hardpack_core hardpack_shapes)
 hardpack_subsystem(edmd DEPENDS hardpack_scene)
 hardpack_subsystem(interop DEPENDS hardpack_io hardpack_analysis)
 # CGAL's headers are heavy: only the voronoi folder includes them.

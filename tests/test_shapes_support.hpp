@@ -1,0 +1,51 @@
+#pragma once
+// Random pairs for the shape tests: positions, radii and orientations drawn independently of the
+// code under test.
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include <boost/random/normal_distribution.hpp>
+#include <boost/random/uniform_real_distribution.hpp>
+#include <Eigen/Geometry>
+
+#include "core/vector.hpp"
+
+namespace hardpack::testing {
+
+class RandomPairs {
+ public:
+  explicit RandomPairs(std::uint64_t seed) : engine_(seed) {}
+
+  double uniform(double low, double high) { return boost::random::uniform_real_distribution<double>(low, high)(engine_); }
+  double normal() { return boost::random::normal_distribution<double>()(engine_); }
+
+  template <int Dim>
+  Vec<Dim> direction() {
+    Vec<Dim> v;
+    for (int a = 0; a < Dim; ++a) v[a] = normal();
+    return v.normalized();
+  }
+  // Uniform over the rotations: a normalised 4D Gaussian.
+  Eigen::Quaterniond rotation() {
+    Eigen::Quaterniond q(normal(), normal(), normal(), normal());
+    q.normalize();
+    return q;
+  }
+  double angle() { return uniform(-M_PI, M_PI); }
+
+  template <int Dim>
+  auto orientation() {
+    if constexpr (Dim == 2) return angle(); else return rotation();
+  }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+// The rotation taking the body long axis (z) to the unit vector u.
+inline Eigen::Quaterniond rotation_to(const Vec<3>& u) {
+  return Eigen::Quaterniond::FromTwoVectors(Vec<3>::UnitZ(), u);
+}
+
+}  // namespace hardpack::testing
