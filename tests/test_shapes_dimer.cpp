@@ -16,13 +16,6 @@ using namespace hardpack::shapes;
 
 namespace {
 
-template <int Dim>
-struct DimerPair {
-  Vec<Dim> separation;
-  double r_i, r_j;
-  Orientation<Dim> o_i, o_j;
-};
-
 // The four sphere centres of a dimer at (centre, scale s): written from the definition, not through
 // Dimer's offsets.
 template <int Dim>
@@ -37,7 +30,7 @@ std::array<Vec<Dim>, 2> sphere_centres(const Vec<Dim>& centre, double aspect, do
 }
 
 template <int Dim>
-bool overlaps_at(const DimerPair<Dim>& p, double aspect, double s) {
+bool overlaps_at(const testing::ShapePair<Dim>& p, double aspect, double s) {
   for (const auto& a : sphere_centres<Dim>(Vec<Dim>::Zero(), aspect, p.r_i, p.o_i, s))
     for (const auto& b : sphere_centres<Dim>(p.separation, aspect, p.r_j, p.o_j, s))
       if ((a - b).norm() < s * (p.r_i + p.r_j)) return true;
@@ -45,23 +38,12 @@ bool overlaps_at(const DimerPair<Dim>& p, double aspect, double s) {
 }
 
 template <int Dim>
-double smallest_sphere_gap(const DimerPair<Dim>& p, double aspect) {
+double smallest_sphere_gap(const testing::ShapePair<Dim>& p, double aspect) {
   double smallest = INFINITY;
   for (const auto& a : sphere_centres<Dim>(Vec<Dim>::Zero(), aspect, p.r_i, p.o_i, 1.0))
     for (const auto& b : sphere_centres<Dim>(p.separation, aspect, p.r_j, p.o_j, 1.0))
       smallest = std::min(smallest, (a - b).norm() - p.r_i - p.r_j);
   return smallest;
-}
-
-template <int Dim>
-DimerPair<Dim> random_pair(testing::RandomPairs& random, double aspect) {
-  DimerPair<Dim> p;
-  p.r_i = random.uniform(0.5, 1.5);
-  p.r_j = random.uniform(0.5, 1.5);
-  p.o_i = random.orientation<Dim>();
-  p.o_j = random.orientation<Dim>();
-  p.separation = random.uniform(0.2, 3) * (1 + aspect) * random.direction<Dim>();
-  return p;
 }
 
 template <int Dim>
@@ -71,7 +53,7 @@ void check_random_dimers(double aspect, int count) {
   testing::RandomPairs random(17 + Dim + static_cast<int>(aspect * 100));
   int apart = 0, overlapping = 0, never = 0;
   for (int k = 0; k < count; ++k) {
-    const DimerPair<Dim> p = random_pair<Dim>(random, aspect);
+    const testing::ShapePair<Dim> p = testing::random_pair<Dim>(random, (1 + aspect) * 1.2);
     const double s = dimer.contact_scale(p.separation, p.r_i, p.o_i, p.r_j, p.o_j);
     const bool overlapping_now = overlaps_at(p, aspect, 1.0);
     REQUIRE(dimer.overlap(p.separation, p.r_i, p.o_i, p.r_j, p.o_j) == overlapping_now);
@@ -96,7 +78,7 @@ void check_random_dimers(double aspect, int count) {
     REQUIRE(overlaps_at(p, aspect, s * (1 + 1e-9)));
     // Near-touching: scaled to relative gaps -+1e-9 (by the scaling law s(c d) = c s(d) when star-shaped).
     for (const double relative : {-1e-9, 1e-9}) {
-      DimerPair<Dim> near = p;
+      testing::ShapePair<Dim> near = p;
       near.separation = p.separation * (1 + relative) / s;
       const double s_near = dimer.contact_scale(near.separation, near.r_i, near.o_i, near.r_j, near.o_j);
       const bool overlapping_near = overlaps_at(near, aspect, 1.0);

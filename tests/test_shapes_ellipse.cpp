@@ -18,12 +18,8 @@ using namespace hardpack::shapes;
 
 namespace {
 
+using Pair = testing::ShapePair<2>;
 constexpr double kPi = std::numbers::pi;
-
-struct EllipsePair {
-  Vec<2> separation;
-  double r_i, r_j, o_i, o_j;
-};
 
 // Semi-axes aspect r along (cos o, sin o) and r across, from the definition.
 Vec<2> boundary_point(double aspect, double r, double o, double phi) {
@@ -49,7 +45,7 @@ double golden_maximum(F&& f, double low, double high, double tolerance) {
 
 // The scaled ellipses touch when the ray along d leaves the Minkowski difference, whose support
 // function is h_i + h_j: s = max_n d.n / (h_i(n) + h_j(n)), quasi-concave on the half circle around d.
-double support_scale(const EllipsePair& p, double aspect) {
+double support_scale(const Pair& p, double aspect) {
   const double centre = std::atan2(p.separation[1], p.separation[0]);
   return golden_maximum(
       [&](double angle) {
@@ -60,7 +56,7 @@ double support_scale(const EllipsePair& p, double aspect) {
 }
 
 // Smallest distance between the boundaries: a 96-point scan on each, then golden sections around the best.
-double sampled_distance(const EllipsePair& p, double aspect) {
+double sampled_distance(const Pair& p, double aspect) {
   const auto to_j = [&](const Vec<2>& x) {
     const auto f = [&](double phi) { return -(p.separation + boundary_point(aspect, p.r_j, p.o_j, phi) - x).norm(); };
     double best = 0, best_value = -INFINITY;
@@ -75,16 +71,6 @@ double sampled_distance(const EllipsePair& p, double aspect) {
   return -golden_maximum(f, best - 2 * kPi / 96, best + 2 * kPi / 96, 1e-12);
 }
 
-EllipsePair random_pair(testing::RandomPairs& random, double aspect) {
-  EllipsePair p;
-  p.r_i = random.uniform(0.5, 1.5);
-  p.r_j = random.uniform(0.5, 1.5);
-  p.o_i = random.angle();
-  p.o_j = random.angle();
-  p.separation = random.uniform(0.2, 2.5) * aspect * 1.5 * random.direction<2>();
-  return p;
-}
-
 }  // namespace
 
 TEST_CASE("ellipses: the Perram-Wertheim scale and overlap against the support-function rule") {
@@ -94,7 +80,7 @@ TEST_CASE("ellipses: the Perram-Wertheim scale and overlap against the support-f
     CAPTURE(aspect);
     const Ellipse ellipse(aspect);
     for (int k = 0; k < 5000; ++k) {
-      EllipsePair p = random_pair(random, aspect);
+      Pair p = testing::random_pair<2>(random, 1.5 * aspect);
       if (k % 4 == 1) p.o_j = p.o_i;             // parallel
       if (k % 4 == 2) p.o_j = p.o_i + kPi / 2;   // crossed
       CAPTURE(k);
@@ -106,7 +92,7 @@ TEST_CASE("ellipses: the Perram-Wertheim scale and overlap against the support-f
       overlapping += s < 1;
       ++count;
       for (const double relative : {-1e-9, 1e-9}) {
-        EllipsePair near = p;
+        Pair near = p;
         near.separation = p.separation * (1 + relative) / s;
         REQUIRE(ellipse.overlap(near.separation, near.r_i, near.o_i, near.r_j, near.o_j) == (relative < 0));
         REQUIRE((support_scale(near, aspect) < 1) == (relative < 0));
@@ -123,7 +109,7 @@ TEST_CASE("ellipses: the surface gap against sampled boundaries; negative when o
     CAPTURE(aspect);
     const Ellipse ellipse(aspect);
     for (int k = 0; k < 400; ++k) {
-      const EllipsePair p = random_pair(random, aspect);
+      const Pair p = testing::random_pair<2>(random, 1.5 * aspect);
       const double gap = ellipse.surface_gap(p.separation, p.r_i, p.o_i, p.r_j, p.o_j);
       const double s = ellipse.contact_scale(p.separation, p.r_i, p.o_i, p.r_j, p.o_j);
       if (s <= 1) {
@@ -132,7 +118,7 @@ TEST_CASE("ellipses: the surface gap against sampled boundaries; negative when o
       }
       REQUIRE(gap == doctest::Approx(sampled_distance(p, aspect)).epsilon(1e-9).scale(1));
       // Near touching the gap is small and positive, and scales with the relative gap.
-      EllipsePair near = p;
+      Pair near = p;
       near.separation = p.separation * (1 + 1e-6) / s;
       const double near_gap = ellipse.surface_gap(near.separation, near.r_i, near.o_i, near.r_j, near.o_j);
       REQUIRE(near_gap > 0);
@@ -157,7 +143,7 @@ TEST_CASE("ellipses: side by side, end to end and T contacts at known distances"
   CHECK(ellipse.bounding_radius(2) == 5);
   testing::RandomPairs random(61);
   for (int k = 0; k < 200; ++k) {
-    const EllipsePair p = random_pair(random, aspect);
+    const Pair p = testing::random_pair<2>(random, 1.5 * aspect);
     const double c = random.uniform(0.3, 3);
     CHECK(ellipse.contact_scale(c * p.separation, p.r_i, p.o_i, p.r_j, p.o_j) ==
           doctest::Approx(c * ellipse.contact_scale(p.separation, p.r_i, p.o_i, p.r_j, p.o_j)).epsilon(1e-14));

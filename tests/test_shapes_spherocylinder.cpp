@@ -17,11 +17,7 @@ using namespace hardpack::shapes;
 
 namespace {
 
-struct RodPair {
-  Vec<3> separation;
-  double r_i, r_j;
-  Eigen::Quaterniond o_i, o_j;
-};
+using Pair = testing::ShapePair<3>;
 
 // Half-segment of particle i: (aspect - 1) r along its body z axis, from the definition.
 Vec<3> half_segment(double aspect, double r, const Eigen::Quaterniond& o) {
@@ -37,7 +33,7 @@ double ball_exit(const Vec<3>& m, const Vec<3>& centre, double R) {
 // The contact scale |d| / rho, rho the distance along d at which the ray leaves
 // P + ball(R), P = {a e_i - b e_j : a, b in [-1, 1]}: the largest exit over the convex pieces
 // (a convex body is the union of these, so the furthest point along the ray lies in one of them).
-double ray_exit_scale(const RodPair& p, double aspect) {
+double ray_exit_scale(const Pair& p, double aspect) {
   const Vec<3> e_i = half_segment(aspect, p.r_i, p.o_i), e_j = half_segment(aspect, p.r_j, p.o_j);
   const double R = p.r_i + p.r_j, distance = p.separation.norm();
   const Vec<3> m = p.separation / distance;
@@ -75,7 +71,7 @@ double ray_exit_scale(const RodPair& p, double aspect) {
 }
 
 // min over a, b in [-1, 1] of |d + b e_j - a e_i|: convex, so nested ternary searches converge to it.
-double ternary_segment_distance(const RodPair& p, double aspect) {
+double ternary_segment_distance(const Pair& p, double aspect) {
   const Vec<3> e_i = half_segment(aspect, p.r_i, p.o_i), e_j = half_segment(aspect, p.r_j, p.o_j);
   const auto minimise = [](auto&& f) {
     double low = -1, high = 1;
@@ -90,22 +86,12 @@ double ternary_segment_distance(const RodPair& p, double aspect) {
   });
 }
 
-void check_pair(const Spherocylinder& rod, const RodPair& p, double aspect) {
+void check_pair(const Spherocylinder& rod, const Pair& p, double aspect) {
   const double s = rod.contact_scale(p.separation, p.r_i, p.o_i, p.r_j, p.o_j);
   const double reference = ray_exit_scale(p, aspect);
   REQUIRE(s == doctest::Approx(reference).epsilon(1e-12));
   if (std::abs(reference - 1) > 1e-12)
     REQUIRE(rod.overlap(p.separation, p.r_i, p.o_i, p.r_j, p.o_j) == (reference < 1));
-}
-
-RodPair random_pair(testing::RandomPairs& random, double aspect) {
-  RodPair p;
-  p.r_i = random.uniform(0.5, 1.5);
-  p.r_j = random.uniform(0.5, 1.5);
-  p.o_i = random.rotation();
-  p.o_j = random.rotation();
-  p.separation = random.uniform(0.1, 2.5) * aspect * 1.5 * random.direction<3>();
-  return p;
 }
 
 }  // namespace
@@ -117,7 +103,7 @@ TEST_CASE("spherocylinders: contact scale and overlap against the ray leaving th
     CAPTURE(aspect);
     const Spherocylinder rod(aspect);
     for (int k = 0; k < 4000; ++k) {
-      RodPair p = random_pair(random, aspect);
+      Pair p = testing::random_pair<3>(random, 1.5 * aspect);
       // A quarter parallel (exactly or to 1e-7 rad), a quarter crossed at right angles.
       if (k % 4 == 1) p.o_j = (k % 8 == 1) ? p.o_i : p.o_i * Eigen::AngleAxisd(1e-7, Vec<3>::UnitX());
       if (k % 4 == 2) p.o_j = p.o_i * Eigen::AngleAxisd(std::numbers::pi / 2, random.direction<3>().cross(Vec<3>::UnitZ()).normalized());
@@ -128,7 +114,7 @@ TEST_CASE("spherocylinders: contact scale and overlap against the ray leaving th
       ++count;
       // Near-touching, relative gaps -+1e-9: the reference puts them on the right side.
       for (const double relative : {-1e-9, 1e-9}) {
-        RodPair near = p;
+        Pair near = p;
         near.separation = p.separation * (1 + relative) / s;
         check_pair(rod, near, aspect);
         REQUIRE(rod.overlap(near.separation, near.r_i, near.o_i, near.r_j, near.o_j) == (relative < 0));
@@ -145,7 +131,7 @@ TEST_CASE("spherocylinders: the surface gap against a nested ternary search over
   for (const double aspect : {1.0, 1.5, 3.0}) {
     const Spherocylinder rod(aspect);
     for (int k = 0; k < 600; ++k) {
-      RodPair p = random_pair(random, aspect);
+      Pair p = testing::random_pair<3>(random, 1.5 * aspect);
       if (k % 3 == 1) p.o_j = p.o_i;
       const double reference = ternary_segment_distance(p, aspect) - p.r_i - p.r_j;
       REQUIRE(rod.surface_gap(p.separation, p.r_i, p.o_i, p.r_j, p.o_j) == doctest::Approx(reference).epsilon(1e-11).scale(1));
@@ -171,7 +157,7 @@ TEST_CASE("spherocylinders: side by side, end to end, crossed and T contacts at 
   // The scaling law.
   testing::RandomPairs random(41);
   for (int k = 0; k < 200; ++k) {
-    const RodPair p = random_pair(random, aspect);
+    const Pair p = testing::random_pair<3>(random, 1.5 * aspect);
     const double c = random.uniform(0.3, 3);
     CHECK(rod.contact_scale(c * p.separation, p.r_i, p.o_i, p.r_j, p.o_j) ==
           doctest::Approx(c * rod.contact_scale(p.separation, p.r_i, p.o_i, p.r_j, p.o_j)).epsilon(1e-14));

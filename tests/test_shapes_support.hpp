@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "core/vector.hpp"
+#include "shapes/orientation.hpp"
 
 namespace hardpack::testing {
 
@@ -42,6 +43,26 @@ class RandomPairs {
  private:
   std::mt19937_64 engine_;
 };
+
+// Two particles of one shape: j at separation from i.
+template <int Dim>
+struct ShapePair {
+  Vec<Dim> separation;
+  double r_i, r_j;
+  shapes::Orientation<Dim> o_i, o_j;
+};
+
+// Radii in [0.5, 1.5], uniform orientations, centre distance uniform in [0.2, 2.5] reach along a uniform direction.
+template <int Dim>
+ShapePair<Dim> random_pair(RandomPairs& random, double reach) {
+  ShapePair<Dim> p;
+  p.r_i = random.uniform(0.5, 1.5);
+  p.r_j = random.uniform(0.5, 1.5);
+  p.o_i = random.orientation<Dim>();
+  p.o_j = random.orientation<Dim>();
+  p.separation = random.uniform(0.2, 2.5) * reach * random.direction<Dim>();
+  return p;
+}
 
 // The rotation taking the body long axis (z) to the unit vector u.
 inline Eigen::Quaterniond rotation_to(const Vec<3>& u) {
