@@ -8,23 +8,31 @@
 #include <tuple>
 
 #include "analysis/pair_search.hpp"
+#include "analysis/shape_contacts.hpp"
 
 namespace hardpack {
 namespace {
 
-// Every pair (and periodic image) with relative gap below max_gap, sorted by (i, j, gap). A particle
-// touching its own image, possible only in a box narrower than about a diameter, appears as i == j.
+// Every pair (and periodic image) with relative gap below max_gap, sorted by (i, j, gap); along the
+// true surfaces for shapes other than spheres. A particle touching its own image, possible only in a
+// box narrower than about a diameter, appears as i == j.
 std::vector<Contact> close_pairs(const Packing& packing, double max_gap) {
   std::vector<Contact> found;
-  for_each_pair_below_gap(packing, max_gap, [&](std::uint32_t i, std::uint32_t j, const double* separation) {
-    found.push_back({i, j, relative_gap(packing, i, j, separation)});
-  });
+  if (!packing.shape.is_sphere())
+    found = shape_contacts(packing, max_gap);
+  else
+    for_each_pair_below_gap(packing, max_gap, [&](std::uint32_t i, std::uint32_t j, const double* separation) {
+      found.push_back({i, j, relative_gap(packing, i, j, separation)});
+    });
   std::sort(found.begin(), found.end(),
             [](const Contact& a, const Contact& b) { return std::tie(a.i, a.j, a.gap) < std::tie(b.i, b.j, b.gap); });
   return found;
 }
 
-// Removes, until none is left, particles with fewer than d + 1 contacts to the particles still
+// Fewer contacts than this make a particle a rattler: d_f + 1, d_f its degrees of freedom (d for spheres).
+int rattler_threshold(const Packing& packing) { return degrees_of_freedom(packing.shape, packing.dimension) + 1; }
+
+// Removes, until none is left, particles with fewer than d_f + 1 contacts to the particles still
 // present. Each particle enters the queue once and each contact is crossed twice: O(N + M).
 std::vector<std::uint8_t> find_rattlers(const Packing& packing, const std::vector<Contact>& contacts,
                                         const std::vector<int>& coordination, const std::vector<int>& wall_coordination) {
@@ -42,7 +50,7 @@ std::vector<std::uint8_t> find_rattlers(const Packing& packing, const std::vecto
     neighbours[filled[c.j]++] = c.i;
   }
 
-  const int required = packing.dimension + 1;
+  const int required = rattler_threshold(packing);
   std::vector<int> remaining = coordination;
   for (std::size_t i = 0; i < n; ++i) remaining[i] += wall_coordination[i];
   std::vector<std::uint8_t> rattler(n, 0);
@@ -101,7 +109,7 @@ ContactNetwork compute_contact_network(const Packing& packing, const ContactNetw
   network.backbone_wall_contacts = static_cast<std::size_t>(
       std::count_if(network.wall_contacts.begin(), network.wall_contacts.end(),
                     [&](const ParticleWallContact& c) { return !network.rattler[c.particle]; }));
-  const long required = static_cast<long>(packing.dimension * network.backbone_particles) -
+  const long required = static_cast<long>(degrees_of_freedom(packing.shape, packing.dimension) * network.backbone_particles) -
                         packing.boundary.free_rigid_motions(packing.dimension) + 1;
   network.isostatic_contacts = network.backbone_particles > 0 ? static_cast<std::size_t>(std::max(required, 0L)) : 0;
 
@@ -121,7 +129,7 @@ RattlerClassification classify_rattlers(const Packing& packing, const ContactNet
   RattlerClassification result{rule, network.rattler, network.rattlers};
   if (rule == RattlerRule::once) {
     for (std::size_t p = 0; p < packing.size(); ++p)
-      result.rattler[p] = network.coordination[p] + network.wall_coordination[p] < packing.dimension + 1;
+      result.rattler[p] = network.coordination[p] + network.wall_coordination[p] < rattler_threshold(packing);
     result.rattlers = static_cast<std::size_t>(std::count(result.rattler.begin(), result.rattler.end(), 1));
   }
   return result;

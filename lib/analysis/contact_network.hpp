@@ -1,6 +1,9 @@
 #pragma once
 // Contact network of a packing: contacts by relative gap, rattlers removed iteratively (or counted
 // once, as Göncü et al. do), coordination and the isostatic count. One compute(), plain array results.
+// A packing of another shape than spheres has its contacts along the true surfaces
+// (analysis/shape_contacts.hpp) and d_f, its particles' degrees of freedom (core/particle_shape.hpp),
+// in place of d in the rattler rule and the isostatic count.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -12,7 +15,8 @@ namespace hardpack {
 
 struct Contact {
   std::uint32_t i, j;  // i < j
-  double gap;          // relative gap h = |x_i - x_j| / (r_i + r_j) - 1 (minimum image); may be slightly < 0
+  double gap;          // relative gap h = |x_i - x_j| / (r_i + r_j) - 1 (minimum image); may be slightly < 0;
+                       // for other shapes than spheres, the surface gap over r_i + r_j
 };
 
 // A particle touching a wall of the packing's boundary (core/boundary.hpp): the wall's id and the
@@ -41,18 +45,18 @@ struct ContactNetwork {
   std::size_t rattlers = 0;
   std::size_t backbone_particles = 0;     // N' = N - rattlers
   std::size_t backbone_contacts = 0;      // contacts between backbone particles
-  // d N' - f + 1 with f the boundary's free rigid motions (Boundary::free_rigid_motions): d (N' - 1)
-  // + 1 in a periodic box; 0 when N' = 0. Compared with backbone_contacts + backbone_wall_contacts.
+  // d_f N' - f + 1 with f the boundary's free rigid motions (Boundary::free_rigid_motions): d (N' - 1)
+  // + 1 for spheres in a periodic box; 0 when N' = 0. Compared with backbone_contacts + backbone_wall_contacts.
   std::size_t isostatic_contacts = 0;
   double mean_coordination = 0;           // 2 M / N over all particles
   double backbone_coordination = 0;       // 2 M' / N' over the backbone (NaN when N' = 0)
 };
 
-// Rattlers: particles with fewer than d + 1 contacts to non-rattlers and walls, removed until none is left.
+// Rattlers: particles with fewer than d_f + 1 contacts to non-rattlers and walls, removed until none is left.
 ContactNetwork compute_contact_network(const Packing& packing, const ContactNetworkOptions& options);
 
 // Two rules for rattlers. once: Göncü, Durán and Luding (2010, Sec. 3) count contacts in one pass:
-// a particle with fewer than d + 1 contacts, walls included (their "fewer than four", 3D), is a rattler, and a
+// a particle with fewer than d_f + 1 contacts, walls included (their "fewer than four", 3D), is a rattler, and a
 // non-rattler's contacts all count, those with rattlers included (their M_4, "total number of
 // contacts of particles with at least 4 contacts"). iterative: the network's rule above, rattlers
 // removed until none is left, and only contacts between non-rattlers count (the mechanical
