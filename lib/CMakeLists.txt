@@ -50,7 +50,7 @@ target_include_directories(hardpack_certify PUBLIC ${CHOLMOD_INCLUDE_DIR})
 # Exact jamming by sequential linear programming, on the certificate's LP pieces.
 hardpack_subsystem(jamming DEPENDS hardpack_certify)
 hardpack_subsystem(ls DEPENDS hardpack_edmd hardpack_analysis hardpack_io hardpack_jamming)
-hardpack_subsystem(mc DEPENDS hardpack_scene hardpack_analysis hardpack_jamming)
+hardpack_subsystem(mc DEPENDS hardpack_scene hardpack_shapes hardpack_analysis hardpack_jamming)
 # Soft spheres: energy minimisation, jamming onset and compression above it, on the analyses' pair search.
 hardpack_subsystem(soft DEPENDS hardpack_analysis)
 # The one entry point from a scene to a packing (protocols/make_packing.hpp), with the packing

@@ -27,7 +27,7 @@ try:
     import matplotlib.pyplot as plt
     import numpy as np
     from matplotlib.collections import LineCollection, PatchCollection
-    from matplotlib.patches import Circle, Rectangle
+    from matplotlib.patches import Circle, Polygon, Rectangle
 except ImportError as error:
     sys.exit(f"render_packing.py: {error}: install python3-matplotlib and python3-numpy")
 
@@ -103,6 +103,18 @@ def heading(panel, view):
     return f"{first}\n{panel['caption']}" if first else panel["caption"]
 
 
+def reach_of(panel, i, radius):
+    """How far particle i reaches from its centre: its radius, or its shape's largest offset."""
+    return panel["reach"][i] if "outlines" in panel else radius
+
+
+def particle_patches(panel, i, centre, radius):
+    """A disk, or the polygons of particle i's shape outline (offsets from its centre)."""
+    if "outlines" not in panel:
+        return [Circle(centre, radius)]
+    return [Polygon(np.asarray(outline) + np.asarray(centre)[:2], closed=True) for outline in panel["outlines"][i]]
+
+
 def draw_disks(ax, panel, centres, radii, depth_shade=None):
     """Disks at the given centres (with their periodic images), coloured by size and rattler."""
     box = panel["box"]
@@ -110,9 +122,10 @@ def draw_disks(ax, panel, centres, radii, depth_shade=None):
     patches, colours = [], []
     for i, (centre, radius) in enumerate(zip(centres, radii)):
         colour = particle_colour(panel, i, shades[i])
-        for image in images_in_box(centre, radius, box):
-            patches.append(Circle(image, radius))
-            colours.append(colour)
+        for image in images_in_box(centre, reach_of(panel, i, radius), box):
+            for patch in particle_patches(panel, i, image, radius):
+                patches.append(patch)
+                colours.append(colour)
     disks = PatchCollection(patches, facecolors=colours, edgecolors="#333333", linewidths=0.3, zorder=2, gid="particles")
     add_clipped_to_box(ax, box, disks)
 
@@ -157,9 +170,10 @@ def draw_projection(ax, panel):
     for i in order:
         depth = positions[i, 2] / box[2]  # 0 far, 1 near
         base = particle_colour(panel, i, 0.35 + 0.55 * depth)
-        for image in images_in_box(positions[i], radii[i], box):
-            patches.append(Circle(image, radii[i]))
-            colours.append(base)
+        for image in images_in_box(positions[i], reach_of(panel, i, radii[i]), box):
+            for patch in particle_patches(panel, i, image, radii[i]):
+                patches.append(patch)
+                colours.append(base)
             highlight = (image[0] - 0.35 * radii[i], image[1] + 0.35 * radii[i])
             patches.append(Circle(highlight, 0.3 * radii[i]))
             colours.append((1, 1, 1, 0.45))
@@ -189,6 +203,8 @@ def draw_slice(ax, panel):
 def panel_drawers(panel, view):
     if panel["dimension"] == 2:
         return [draw_2d]
+    if "outlines" in panel:  # shapes: seen along z only
+        return [draw_projection]
     return {"projection": [draw_projection], "slice": [draw_slice], "both": [draw_projection, draw_slice]}[view]
 
 

@@ -15,6 +15,9 @@ namespace hardpack {
 void validate_enumeration_scene(const Scene& scene) {
   if (scene.protocol == Scene::ProtocolKind::nve)
     throw ValidationError("protocol.type: enumeration needs a protocol that jams (\"ls\", \"mc\" or \"soft\"), got \"nve\"");
+  if (!scene.shape.is_sphere())
+    throw ValidationError(std::string("particles.shape: enumeration classifies packings of spheres; got \"") +
+                          shape_kind_name(scene.shape.kind) + "\"");
   if (scene.count < enumeration_min_particles || scene.count > enumeration_max_particles)
     throw ValidationError("particles.count: enumeration needs " + std::to_string(enumeration_min_particles) + " to " +
                           std::to_string(enumeration_max_particles) + " particles, got " + std::to_string(scene.count));

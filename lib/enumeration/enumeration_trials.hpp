@@ -16,8 +16,8 @@ inline constexpr std::size_t enumeration_min_particles = 3;
 inline constexpr std::size_t enumeration_max_particles = 64;
 
 
-// Throws ValidationError when the scene's protocol does not jam (nve) or its particle count is
-// outside the enumeration range.
+// Throws ValidationError when the scene's protocol does not jam (nve), its particles are not spheres
+// (particles.shape) or its particle count is outside the enumeration range.
 void validate_enumeration_scene(const Scene& scene);
 
 struct EnumerationTrial {

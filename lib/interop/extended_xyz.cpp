@@ -1,10 +1,12 @@
 #include "interop/extended_xyz.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <map>
 #include <optional>
 
+#include "interop/particle_orientation.hpp"
 #include "interop/text_lines.hpp"
 
 namespace hardpack {
@@ -91,20 +93,52 @@ std::vector<bool> periodicity_of(const TextLines& lines, const std::map<std::str
   return periodic;
 }
 
+// OVITO's Aspherical Shape: an ellipse's semi-axes (aspect r, r, r); for a spherocylinder (OVITO's
+// spherocylinder shape) the radius and the length of the cylindrical part, (r, r, L), along body z.
+std::array<double, 3> extended_xyz_shape(const Packing& packing, std::size_t i) {
+  const double r = packing.radii[i];
+  if (packing.shape.kind == ShapeKind::spherocylinder) return {r, r, 2 * r * (packing.shape.aspect - 1)};
+  return {packing.shape.aspect * r, r, r};
+}
+
 }  // namespace
 
 std::string extended_xyz_text(const Packing& packing) {
   const bool flat = packing.dimension == 2;
+  const ShapeKind kind = packing.shape.kind;
   const double thickness = 2 * *std::max_element(packing.radii.begin(), packing.radii.end());
   const std::string lx = format_double(packing.box[0]), ly = format_double(packing.box[1]);
   const std::string lz = format_double(flat ? thickness : packing.box[2]);
-  std::string text = std::to_string(packing.size()) + "\n";
-  text += "Lattice=\"" + lx + " 0 0 0 " + ly + " 0 0 0 " + lz + "\" Properties=species:S:1:pos:R:3:radius:R:1 pbc=\"T T " +
-          (flat ? "F" : "T") + "\"\n";
+  // Dimers as their two spheres each, numbered by the dimer they belong to.
+  const std::size_t lines = kind == ShapeKind::dimer ? 2 * packing.size() : packing.size();
+  std::string properties = "species:S:1:pos:R:3:radius:R:1";
+  if (kind == ShapeKind::ellipse || kind == ShapeKind::spherocylinder) properties += ":orientation:R:4:aspherical_shape:R:3";
+  if (kind == ShapeKind::dimer) properties += ":dimer:I:1";
+  std::string text = std::to_string(lines) + "\n";
+  text += "Lattice=\"" + lx + " 0 0 0 " + ly + " 0 0 0 " + lz + "\" Properties=" + properties + " pbc=\"T T " +
+          (flat ? "F" : "T") + "\"";
+  if (!packing.shape.is_sphere())
+    text += std::string(" shape=") + shape_kind_name(kind) + " aspect=" + format_double(packing.shape.aspect);
+  text += "\n";
   for (std::size_t i = 0; i < packing.size(); ++i) {
+    if (kind == ShapeKind::dimer) {
+      for (const auto& centre : dimer_sphere_centres(packing, i)) {
+        text += "D";
+        for (double x : centre) append_number(text, x);
+        append_number(text, packing.radii[i]);
+        text += " " + std::to_string(i + 1) + "\n";
+      }
+      continue;
+    }
     text += "X";
     append_xyz(text, packing, i);
     append_number(text, packing.radii[i]);
+    if (!packing.shape.is_sphere()) {
+      // OVITO's order: x, y, z, w.
+      const auto [w, x, y, z] = orientation_quaternion(packing, i);
+      for (double q : {x, y, z, w}) append_number(text, q);
+      for (double semi_axis : extended_xyz_shape(packing, i)) append_number(text, semi_axis);
+    }
     text += '\n';
   }
   return text;

@@ -156,6 +156,14 @@ void export_packing(const std::string& path, PackingFormat format, const Packing
   if (!holds_container && packing.boundary.container)
     throw ValidationError(path + ": " + packing_format_name(format) +
                           " files cannot hold the packing's container: write json or lammps-data");
+  // Formats without orientations hold spheres only; LAMMPS data files hold ellipses as ellipsoids.
+  const ShapeKind kind = packing.shape.kind;
+  const bool holds_shape = packing.shape.is_sphere() || format == PackingFormat::json || format == PackingFormat::lammps_dump ||
+                           format == PackingFormat::extended_xyz || (format == PackingFormat::lammps_data && kind == ShapeKind::ellipse);
+  if (!holds_shape)
+    throw ValidationError(path + ": " + packing_format_name(format) + " files cannot hold " + shape_kind_name(kind) +
+                          " particles (their orientations): write json, extxyz or lammps-dump" +
+                          (kind == ShapeKind::ellipse ? ", or lammps-data" : ""));
   switch (format) {
     case PackingFormat::json: {
       nlohmann::json document = packing_to_json(packing);

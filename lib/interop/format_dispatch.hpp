@@ -51,7 +51,9 @@ struct WriteOptions {
   nlohmann::json json_members;       // extra members of a JSON packing (provenance, source)
 };
 
-// Writes atomically; .xyzd also writes the .nfo beside it. A json packing whose particles overlap
+// Writes atomically; .xyzd also writes the .nfo beside it. Particles other than spheres go to json,
+// extxyz and lammps-dump (with their orientations), ellipses also to lammps-data; csv, text and xyzd
+// refuse them, naming the formats that hold them. A json packing whose particles overlap
 // its walls by more than box_fit_round_off gets wall_overlap_tolerance, the deepest overlap
 // (deepest_wall_overlap), so that it reads back.
 void export_packing(const std::string& path, PackingFormat format, const Packing& packing, const WriteOptions& options);

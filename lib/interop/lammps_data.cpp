@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "interop/particle_orientation.hpp"
 #include "interop/text_lines.hpp"
 
 namespace hardpack {
@@ -118,6 +119,27 @@ std::optional<Boundary> boundary_of_title(const TextLines& lines) {
   return boundary;
 }
 
+// atom_style ellipsoid: "atom-ID atom-type ellipsoidflag density x y z", then per atom its three
+// diameters along the body axes (an ellipse 2 aspect r, 2 r, and 2 r across the plane) and its
+// quaternion w i j k (the rotation about z by the ellipse's angle).
+std::string ellipsoid_sections(const Packing& packing, const std::string& density) {
+  std::string text = "\nAtoms # ellipsoid\n\n";
+  for (std::size_t i = 0; i < packing.size(); ++i) {
+    text += std::to_string(i + 1) + " 1 1 " + density;
+    append_xyz(text, packing, i);
+    text += "\n";
+  }
+  text += "\nEllipsoids\n\n";
+  for (std::size_t i = 0; i < packing.size(); ++i) {
+    const double diameter = 2 * packing.radii[i];
+    text += std::to_string(i + 1);
+    for (double d : {packing.shape.aspect * diameter, diameter, diameter}) append_number(text, d);
+    for (double q : orientation_quaternion(packing, i)) append_number(text, q);
+    text += "\n";
+  }
+  return text;
+}
+
 }  // namespace
 
 std::string lammps_boundary_flags(const Packing& packing, const std::string& periodic, const std::string& walled) {
@@ -136,12 +158,19 @@ std::string lammps_data_text(const Packing& packing, const LammpsDataOptions& op
                     ? ", container cylinder " + std::string(1, "xyz"[boundary.container->axis]) + " " +
                           format_double(boundary.container->radius)
                     : ", container sphere " + format_double(boundary.container->radius);
+  const bool ellipses = packing.shape.kind == ShapeKind::ellipse;
+  if (!packing.shape.is_sphere() && !ellipses)
+    throw std::invalid_argument("lammps_data_text: spheres or ellipses only (export_packing refuses the others)");
+  const std::string particles = ellipses ? " ellipses" : flat ? " disks" : " spheres";
   std::string text = "LAMMPS data file from hardpack: " + std::string(flat ? "2D packing of " : "3D packing of ") +
-                     std::to_string(packing.size()) + (flat ? " disks" : " spheres") + ", " +
+                     std::to_string(packing.size()) + particles +
+                     (ellipses ? " (aspect " + format_double(packing.shape.aspect) + ")" : "") + ", " +
                      (boundary.fully_periodic(packing.dimension) ? "periodic" : "walled") + " box (boundary " +
                      lammps_boundary_flags(packing, "p", "f") + (flat ? ", dimension 2" : "") + container +
-                     "), atom_style sphere\n\n";
-  text += std::to_string(packing.size()) + " atoms\n1 atom types\n\n";
+                     "), atom_style " + (ellipses ? "ellipsoid" : "sphere") + "\n\n";
+  text += std::to_string(packing.size()) + " atoms\n1 atom types\n";
+  if (ellipses) text += std::to_string(packing.size()) + " ellipsoids\n";
+  text += "\n";
   static const char* const bounds[3] = {"xlo xhi", "ylo yhi", "zlo zhi"};
   for (int a = 0; a < 3; ++a) {
     const bool planar_axis = a == 2 && flat;
@@ -149,8 +178,9 @@ std::string lammps_data_text(const Packing& packing, const LammpsDataOptions& op
                         : "0 " + format_double(packing.box[a]);
     text += std::string(" ") + bounds[a] + "\n";
   }
-  text += "\nAtoms # sphere\n\n";
   const std::string density = format_double(options.density);
+  if (ellipses) return text + ellipsoid_sections(packing, density);
+  text += "\nAtoms # sphere\n\n";
   for (std::size_t i = 0; i < packing.size(); ++i) {
     text += std::to_string(i + 1) + " 1 " + format_double(2 * packing.radii[i]) + " " + density;
     append_xyz(text, packing, i);

@@ -6,6 +6,11 @@
 // sphere 4": centred on the box; the programs need walls for it: interop/lammps_input.hpp writes them). read_lammps_data takes the boundary and container back from a title hardpack wrote
 // ("LAMMPS data file from hardpack: ..."); any other file is read as periodic. 2D packings are
 // written for "dimension 2": z = 0 and z bounds -0.5 0.5, periodic along z as LAMMPS requires.
+// Ellipses are written for atom_style ellipsoid (LAMMPS's ASPHERE package): an Atoms section
+// "atom-ID atom-type 1 density x y z" and an Ellipsoids section "atom-ID shapex shapey shapez quatw
+// quati quatj quatk" (diameters 2 aspect r, 2 r, 2 r; the rotation about z), which read_data takes as
+// LAMMPS's test reads it back; other shapes are refused (lammps-dump holds their quaternions). Only
+// atom_style sphere files are read.
 #include <string>
 
 #include "core/packing.hpp"

@@ -6,6 +6,7 @@
 
 #include "interop/dump_items.hpp"
 #include "interop/lammps_data.hpp"
+#include "interop/particle_orientation.hpp"
 #include "interop/text_lines.hpp"
 
 namespace hardpack {
@@ -110,11 +111,14 @@ std::string lammps_dump_text(const Packing& packing) {
                      lammps_boundary_flags(packing, "pp", "ff") + "\n";
   for (int a = 0; a < 2; ++a) text += "0 " + format_double(packing.box[a]) + "\n";
   text += flat ? "-0.5 0.5\n" : "0 " + format_double(packing.box[2]) + "\n";
-  text += "ITEM: ATOMS id type x y z radius\n";
+  const bool shaped = !packing.shape.is_sphere();
+  text += std::string("ITEM: ATOMS id type x y z radius") + (shaped ? " quatw quati quatj quatk" : "") + "\n";
   for (std::size_t i = 0; i < packing.size(); ++i) {
     text += std::to_string(i + 1) + " 1";
     append_xyz(text, packing, i);
     append_number(text, packing.radii[i]);
+    if (shaped)
+      for (double q : orientation_quaternion(packing, i)) append_number(text, q);
     text += '\n';
   }
   return text;

@@ -13,6 +13,8 @@
 namespace hardpack {
 
 // One snapshot at timestep 0 with columns "id type x y z radius"; 2D as z = 0 with z bounds -0.5 0.5.
+// Particles of another shape add "quatw quati quatj quatk", the body -> lab quaternion (2D: the
+// rotation about z by the angle), the columns LAMMPS's ellipsoids dump and OVITO maps to Orientation.
 std::string lammps_dump_text(const Packing& packing);
 
 // Columns: id (optional), x or xu, y or yu, z or zu, and radius or diameter; others are ignored.

@@ -128,6 +128,44 @@ std::vector<double> positions_from_json(const json& particles, const Packing& pa
   return result;
 }
 
+// particles.orientations: absent for spheres; else one angle (2D) or one unit quaternion [w, x, y, z]
+// (3D) per particle, the norm within orientation_norm_tolerance of 1, read as written.
+std::vector<double> orientations_from_json(const json& particles, const Packing& packing) {
+  const std::string path = "particles.orientations";
+  const int width = orientation_width(packing.shape, packing.dimension);
+  const auto found = particles.find("orientations");
+  if (width == 0) {
+    if (found != particles.end())
+      throw ValidationError(path + ": spheres have no orientations (the packing has no \"shape\" other than \"sphere\")");
+    return {};
+  }
+  if (found == particles.end())
+    throw ValidationError(path + ": is required for shape \"" + shape_kind_name(packing.shape.kind) + "\"");
+  const json& orientations = array_of(*found, path);
+  if (orientations.size() != packing.size())
+    throw ValidationError(path + ": must have " + std::to_string(packing.size()) + " entries (one per radius), got " +
+                          std::to_string(orientations.size()));
+  std::vector<double> result;
+  result.reserve(packing.size() * width);
+  for (std::size_t i = 0; i < orientations.size(); ++i) {
+    const std::string entry = entry_path(path, i);
+    if (width == 1) {
+      result.push_back(finite_number(orientations[i], entry + " (an angle in radians)"));
+      continue;
+    }
+    const json& quaternion = array_of(orientations[i], entry + " (a quaternion [w, x, y, z])", 4);
+    double norm_squared = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const double q = finite_number(quaternion[k], entry_path(entry, k));
+      norm_squared += q * q;
+      result.push_back(q);
+    }
+    if (!(std::abs(std::sqrt(norm_squared) - 1) <= orientation_norm_tolerance))
+      reject(entry, "must be a unit quaternion (norm within " + json(orientation_norm_tolerance).dump() + " of 1)", quaternion);
+  }
+  return result;
+}
+
 // Arrays of numbers, strings or booleans that fit on a line (a position, a box) are written on one
 // line; everything else one entry per line.
 bool fits_on_one_line(const json& value) {
@@ -185,6 +223,17 @@ json packing_to_json(const Packing& packing) {
       {"particles", {{"positions", std::move(positions)}, {"radii", packing.radii}}},
   };
   if (packing.boundary.container) document["container"] = container_to_json(*packing.boundary.container);
+  // Spheres write neither, so that their files stay as before.
+  if (!packing.shape.is_sphere()) {
+    document["shape"] = shape_to_json(packing.shape);
+    const int width = orientation_width(packing.shape, packing.dimension);
+    json orientations = json::array();
+    for (std::size_t i = 0; i < packing.size(); ++i) {
+      const double* o = packing.orientations.data() + i * width;
+      orientations.push_back(width == 1 ? json(*o) : json(std::vector<double>(o, o + width)));
+    }
+    document["particles"]["orientations"] = std::move(orientations);
+  }
   return document;
 }
 
@@ -201,6 +250,9 @@ Packing packing_from_json(const json& document) {
   const json& particles = member(document, "", "particles");
   packing.radii = radii_from_json(particles);
   packing.positions = positions_from_json(particles, packing);
+  if (const auto shape = document.find("shape"); shape != document.end())
+    packing.shape = shape_from_json(*shape, "shape", packing.dimension);
+  packing.orientations = orientations_from_json(particles, packing);
   if (const auto crossing = find_wall_crossing(packing, wall_overlap_tolerance(document)))
     throw ValidationError(entry_path("particles.positions", crossing->particle) + ": " +
                           describe_wall_crossing(packing, *crossing));

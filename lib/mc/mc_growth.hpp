@@ -10,8 +10,13 @@
 // jamming the touching pair is caged and the radii can stall for longer than that: 100 disks stop
 // at phi 0.81-0.83 where 1e5 iterations reach 0.834, while 6 disks stop at their jammed packing.
 // A fixed number of iterations gives the better-defined end point.
+//
+// Particles of a shape other than spheres (core/particle_shape.hpp) also rotate: every particle
+// attempts a translation and then a rotation in each iteration, each move's step adapted to its own
+// acceptance (mc/growth_engine.hpp).
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -26,6 +31,7 @@ struct McOptions {
   std::uint64_t tolerance_window = 100;  // ... over this many iterations
   double acceptance_target = 0.3;        // the displacement adapts towards this acceptance ratio
   double initial_displacement = 1.0;     // trial moves: half side of a cube, in particle radii
+  double initial_rotation_step = 0.5;    // trial rotations (shapes): largest angle per axis, radians
 };
 
 // Reported after every iteration.
@@ -35,6 +41,8 @@ struct McProgress {
   double relative_growth = 0;  // this iteration's radius factor - 1
   double acceptance = 0;       // this iteration's accepted fraction of moves
   double displacement = 0;     // half side of the next iteration's trial moves, in particle radii
+  double rotation_acceptance = 0;  // shapes: this iteration's accepted fraction of rotations (NaN for spheres)
+  double rotation_step = 0;        // shapes: the next iteration's rotation step, radians (NaN for spheres)
 };
 
 struct McRunSummary {
@@ -42,6 +50,7 @@ struct McRunSummary {
   double last_relative_growth = 0;  // NaN before the first iteration
   double acceptance = 0;            // accepted / attempted moves over all iterations (NaN before any)
   bool interrupted = false;         // run() stopped between iterations for an interrupt (core/interrupt.hpp)
+  double rotation_acceptance = std::numeric_limits<double>::quiet_NaN();  // shapes: accepted / attempted rotations
 };
 
 // The engine behind run_mc_growth, for callers that choose their own box, radii and starting points
@@ -50,9 +59,12 @@ struct McRunSummary {
 class McGrowth {
  public:
   // box: d lengths; relative_radii: N positive values; positions: N * d values, particle-major
-  // (wrapped into the box here). Throws std::invalid_argument on mismatched sizes or coincident points.
+  // (wrapped into the box here); shape: every particle's (validate_shape's rules), with orientations
+  // as Packing::orientations holds them (none for spheres; quaternions normalised here). Throws
+  // std::invalid_argument on mismatched sizes, a shape not of this dimension or coincident points.
   McGrowth(int dimension, const std::vector<double>& box, std::vector<double> relative_radii,
-           const std::vector<double>& positions, McOptions options = {});
+           const std::vector<double>& positions, McOptions options = {}, const ParticleShape& shape = {},
+           const std::vector<double>& orientations = {});
   ~McGrowth();
   McGrowth(McGrowth&&) noexcept;
   McGrowth& operator=(McGrowth&&) noexcept;
@@ -65,9 +77,10 @@ class McGrowth {
   McRunSummary run(RandomEngine& engine, const std::function<void(const McProgress&)>& progress = {});
 
   McRunSummary summary() const;
-  Packing packing() const;  // final radii in the given box
+  Packing packing() const;  // final radii in the given box, with the shape and orientations
   double packing_fraction() const;
   double displacement() const;
+  double rotation_step() const;  // radians; NaN for spheres
 
  private:
   struct State;

@@ -55,6 +55,7 @@ PackingRun mc_run(const Scene& scene, const ProtocolHooks& hooks) {
   const McResult& result = std::get<McResult>(run.result);
   run.metrics = {{"iterations", result.iterations}, {"last_relative_growth", result.last_relative_growth},
                  {"acceptance", result.acceptance}, {"jamming_finish", jamming_finish_name(scene.mc.finish)}};
+  if (!scene.shape.is_sphere()) run.metrics["rotation_acceptance"] = result.rotation_acceptance;
   if (result.interrupted) run.interrupted_during = "mc_growth";
   return run;
 }

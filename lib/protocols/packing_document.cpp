@@ -11,7 +11,9 @@
 namespace hardpack {
 
 bool certifies(const PackingRun& run, Certification certification) {
-  if (!run.interrupted_during.empty() || certification == Certification::never) return false;
+  // The certificate's programs are written for spheres.
+  if (!run.interrupted_during.empty() || certification == Certification::never || !run.packing().shape.is_sphere())
+    return false;
   return certification == Certification::always ||
          (run.jams && run.packing().size() <= certify_by_linear_algebra_up_to);
 }

@@ -47,7 +47,7 @@ RunDocument packing_document(const Scene& scene, const PackingRun& run, const Pa
 ContactNetwork write_packing_document(const std::string& path, const Scene& scene, const PackingRun& run,
                                       const PackingDocumentOptions& options = {});
 
-// Whether write_packing_document certifies this run's packing.
+// Whether write_packing_document certifies this run's packing (never one of non-spherical particles).
 bool certifies(const PackingRun& run, Certification certification);
 
 }  // namespace hardpack

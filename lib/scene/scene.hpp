@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/boundary.hpp"
+#include "core/particle_shape.hpp"
 #include "core/validation_error.hpp"
 
 namespace hardpack {
@@ -164,6 +165,9 @@ struct Scene {
   int dimension = 3;
   std::size_t count = 0;
   SizeDistribution distribution;
+  // particles.shape: every particle this shape scaled by its radius (core/particle_shape.hpp), with
+  // random orientations; spheres unless given. Only the mc protocol grows other shapes.
+  ParticleShape shape;
   std::vector<double> aspect;  // box aspect ratios, one per dimension (all 1 by default)
   // box.periodic and container (core/boundary.hpp; the container's radius in initial mean
   // diameters). Fully periodic by default.
@@ -187,6 +191,12 @@ struct Scene {
 // expected: unknown keys, wrong types and out-of-range values are all rejected.
 Scene parse_scene(const nlohmann::json& document);
 Scene load_scene(const std::string& path);
+
+// A particle shape as scene and packing files write it, {"type": ..., "aspect": ...}, and read back:
+// unknown keys, an unknown type or an aspect validate_shape refuses throw ValidationError naming the
+// key under `path` (such as "particles.shape").
+nlohmann::json shape_to_json(const ParticleShape& shape);
+ParticleShape shape_from_json(const nlohmann::json& value, const std::string& path, int dimension);
 
 // The scene as run: every field, defaults filled in, so that an output file reproduces its run.
 nlohmann::json scene_to_json(const Scene& scene);

@@ -1,6 +1,7 @@
 // Reading a scene file: the schema of every key, its default and its range (parse_scene).
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "core/json_file.hpp"
@@ -172,7 +173,7 @@ NveProtocol read_nve_as_ls(const ObjectReader& reader, int dimension) {
   return nve;
 }
 
-McProtocol read_mc(const ObjectReader& reader, int dimension) {
+McProtocol read_mc(const ObjectReader& reader, int dimension, const ParticleShape& shape) {
   reader.allow_only({"type", "initial_packing_fraction", "iterations", "tolerance", "acceptance_target", "finish"});
   McProtocol mc;
   mc.initial_packing_fraction =
@@ -184,6 +185,9 @@ McProtocol read_mc(const ObjectReader& reader, int dimension) {
   mc.finish = reader.name("finish", scene_names::finishes).value_or(mc.finish);
   if (mc.finish == JammingFinish::slow_compression)
     fail(reader.path_of("finish"), "must be \"none\" or \"linear_programming\" for the mc protocol", reader.required("finish"));
+  if (mc.finish == JammingFinish::linear_programming && !shape.is_sphere())
+    fail(reader.path_of("finish"), "must be \"none\" for particles.shape \"" + std::string(shape_kind_name(shape.kind)) +
+                                       "\" (the linear-programming finish jams spheres only)", reader.required("finish"));
   return mc;
 }
 
@@ -279,7 +283,7 @@ void read_protocol(const ObjectReader& reader, Scene& scene) {
       scene.nve = growth_rate ? read_nve_as_ls(reader, scene.dimension) : read_nve(reader, scene.dimension);
       break;
     case Scene::ProtocolKind::mc:
-      scene.mc = read_mc(reader, scene.dimension);
+      scene.mc = read_mc(reader, scene.dimension, scene.shape);
       break;
     case Scene::ProtocolKind::soft:
       scene.soft = read_soft(reader);
@@ -403,22 +407,52 @@ Scene parse_scene(const json& document) {
   scene.dimension = dimension.get<double>() == 2 ? 2 : 3;
 
   const ObjectReader particles = root.object("particles");
-  particles.allow_only({"count", "distribution"});
+  particles.allow_only({"count", "distribution", "shape"});
   scene.count = read_integer(particles.required("count"), particles.path_of("count"), 2);
   if (scene.count > max_particle_count)
     fail(particles.path_of("count"), "must be at most " + std::to_string(max_particle_count) +
                                          " (the event engine indexes particles with 32-bit integers)", particles.required("count"));
   if (particles.find("distribution"))
     scene.distribution = read_distribution(particles.object("distribution"), scene.count);
+  if (const json* shape = particles.find("shape")) scene.shape = shape_from_json(*shape, particles.path_of("shape"), scene.dimension);
 
   read_box_and_container(root, scene);
   read_protocol(root.object_or_empty("protocol"), scene);
+  if (!scene.shape.is_sphere() && scene.protocol != Scene::ProtocolKind::mc)
+    throw ValidationError("particles.shape: \"" + std::string(shape_kind_name(scene.shape.kind)) + "\" particles are grown by the mc " +
+                          "protocol only; the " + std::string(scene_names::name_of(scene.protocol, scene_names::protocols)) +
+                          " protocol takes spheres");
   check_initial_packing_fraction(root, scene);
   scene.seed = root.integer("seed", 0).value_or(scene.seed);
   scene.engine = read_engine(root.object_or_empty("engine"));
   scene.output = read_output(root.object_or_empty("output"));
   check_box_holds_growth(scene);
   return scene;
+}
+
+ParticleShape shape_from_json(const json& value, const std::string& path, int dimension) {
+  const ObjectReader reader(value, path);
+  reader.allow_only({"type", "aspect"});
+  ParticleShape shape;
+  const json& type = reader.required("type");
+  if (!type.is_string()) fail(reader.path_of("type"), "must be a string", type);
+  try {
+    shape.kind = shape_kind_from_name(type.get<std::string>());
+  } catch (const std::invalid_argument& error) {
+    throw ValidationError(reader.path_of("type") + ": " + error.what());
+  }
+  // The type against the dimension first (aspect 1 suits every type), then the aspect.
+  const auto check = [&](const ParticleShape& candidate, std::string_view key) {
+    try {
+      validate_shape(candidate, dimension);
+    } catch (const std::invalid_argument& error) {
+      throw ValidationError(reader.path_of(key) + ": " + error.what());
+    }
+  };
+  check(shape, "type");
+  shape.aspect = reader.number("aspect", above(0)).value_or(shape.aspect);
+  check(shape, "aspect");
+  return shape;
 }
 
 Scene load_scene(const std::string& path) {

@@ -120,8 +120,15 @@ json scene_to_json(const Scene& scene) {
               {"seed", scene.seed},
               {"engine", {{"queue", name_of(scene.engine.queue, scene_names::queues)}, {"shell", scene.engine.shell}}},
               {"output", {{"length_unit", length_unit_name(scene.output.length_unit)}}}};
+  // Spheres stay unwritten, so that sphere scenes (and the packing files holding them) read as before.
+  if (!scene.shape.is_sphere())
+    out["particles"]["shape"] = shape_to_json(scene.shape);
   if (scene.boundary.container) out["container"] = container_to_json(*scene.boundary.container);
   return out;
+}
+
+json shape_to_json(const ParticleShape& shape) {
+  return {{"type", shape_kind_name(shape.kind)}, {"aspect", shape.aspect}};
 }
 
 std::string jamming_finish_name(JammingFinish finish) { return std::string(name_of(finish, scene_names::finishes)); }

@@ -1,4 +1,4 @@
-// hardpack bench engine|enumeration|accuracy|certify|finish|soft|deposition: the options, then the benchmark in bench/; bench
+// hardpack bench engine|enumeration|accuracy|certify|finish|soft|deposition|shapes: the options, then the benchmark in bench/; bench
 // accuracy also writes its JSON report and plots.
 #include <algorithm>
 #include <chrono>
@@ -19,6 +19,7 @@
 #include "io/output_claim.hpp"
 #include "io/packing_json.hpp"
 #include "provenance.hpp"
+#include "shape_benchmark.hpp"
 #include "soft_benchmark.hpp"
 #include "python_scripts.hpp"
 
@@ -94,6 +95,32 @@ int bench_deposition(const Arguments& args) {
                .set = [&](const std::string& v) { particles = static_cast<std::size_t>(integer_value(v, 100, 10000000)); }});
   line.parse(args);
   bench::print_deposition_benchmark(particles);
+  return 0;
+}
+
+int bench_shapes(const Arguments& args) {
+  bench::ShapeBenchmarkSettings settings;
+  std::string output, plots;
+  CommandLine line("bench shapes");
+  line.describe("MC growth packings of 2D bidisperse ellipses, 3D spherocylinders and 3D dimers: phi and <z> against the "
+                "aspect ratio from 1 to 3, with the CPU time of each point (Markdown on stdout). A benchmark, not a test.");
+  line.option({.name = "--quick", .help = "N = 100, four aspect ratios, two seeds, 5000 iterations", .set = set_to(settings.quick, true)});
+  line.option({.name = "--output", .alias = "-o", .value = "FILE", .help = "the JSON report", .set = store(output)});
+  line.option({.name = "--plots", .value = "DIR", .help = "shapes.png, phi and <z> against alpha (needs python3-matplotlib)",
+               .set = store(plots)});
+  line.parse(args);
+  const OutputClaim claim({}, {output}, {plots});
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = cpu_seconds();
+  nlohmann::json report = bench::run_shape_benchmark(settings);
+  report["provenance"] = provenance("bench shapes", seconds_since(wall_start), cpu_seconds() - cpu_start);
+  if (!output.empty()) save_json(output, report);
+  if (!plots.empty()) {
+    const std::filesystem::path script = find_python_script("plot_shapes.py", "HARDPACK_PLOT_SHAPES");
+    std::filesystem::create_directories(plots);
+    if (run_python_script(script, report, {plots}) != 0)
+      throw std::runtime_error("the plotting script failed: " + python_interpreter() + " " + script.string());
+  }
   return 0;
 }
 

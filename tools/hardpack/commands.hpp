@@ -34,5 +34,6 @@ int bench_certify(const Arguments& args);
 int bench_finish(const Arguments& args);
 int bench_soft(const Arguments& args);
 int bench_deposition(const Arguments& args);
+int bench_shapes(const Arguments& args);
 
 }  // namespace hardpack::cli

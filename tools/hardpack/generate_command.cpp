@@ -249,6 +249,9 @@ int generate(const Arguments& args) {
     scene = load_scene(options.scene_path);
   }
   const std::string& scene_source = options.scene_path.empty() ? options.resume_path : options.scene_path;
+  if (options.certify == GenerateOptions::Certify::always && !scene.shape.is_sphere())
+    throw ValidationError("--certify: the jamming certificate is for spheres; " + scene_source + " has particles.shape \"" +
+                          shape_kind_name(scene.shape.kind) + "\"");
   const bool series = scene.protocol == Scene::ProtocolKind::soft && scene.soft.series;
   if (!options.series_path.empty() && !series)
     throw ValidationError("--series: applies to a soft scene with protocol.series; " + scene_source + " has none");

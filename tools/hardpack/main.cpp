@@ -38,6 +38,8 @@ const std::vector<Command>& all_commands() {
       {"bench soft", "soft-sphere FIRE beside LAMMPS's on the same start, and the jamming onset's cost", bench_soft},
       {"bench deposition", "N = 1e4 spheres poured with e = 0.5 until settled: CPU s, collisions, beside periodic NVE",
        bench_deposition},
+      {"bench shapes", "MC packings of ellipses, spherocylinders and dimers: phi and <z> against the aspect ratio",
+       bench_shapes},
   };
   return commands;
 }

@@ -16,6 +16,7 @@
 #include "io/packing_json.hpp"
 #include "python_scripts.hpp"
 #include "render_colouring.hpp"
+#include "render_shapes.hpp"
 #include "scene/scene.hpp"
 
 namespace hardpack::cli {
@@ -28,7 +29,7 @@ struct RenderOptions {
   std::string input, output;
   std::optional<PackingFormat> from;
   std::optional<double> contact_tolerance;  // given: it overrides the file's (choose_contact_tolerance)
-  std::string view = "both";        // 3D: projection, slice or both
+  std::optional<std::string> view;  // 3D: projection, slice or both; by default both (shapes: projection)
   std::size_t max_panels = 64;      // contact sheet: the most frequent classes
   std::optional<ColourBy> colour_by;  // none: size and rattler shades
 };
@@ -36,7 +37,8 @@ struct RenderOptions {
 RenderOptions parse(const Arguments& args) {
   RenderOptions o;
   CommandLine line("render");
-  line.describe("2D: disks with their contacts and rattlers; 3D: a shaded projection and a mid-plane slice; an "
+  line.describe("2D: disks (or the particles' shapes) with their contacts and rattlers; 3D: a shaded projection and a "
+                "mid-plane slice (shapes: their projection only); an "
                 "enumeration result: a contact sheet of its most frequent distinct packings. Needs python3-matplotlib.");
   line.argument({.name = "PACKING", .help = "a packing in any format convert reads, or an enumeration result",
                  .set = store(o.input)});
@@ -47,7 +49,7 @@ RenderOptions parse(const Arguments& args) {
                .set = [&](const std::string& v) { o.from = packing_format_named(v); }});
   const Choices<std::string> views = {{"projection", "projection"}, {"slice", "slice"}, {"both", "both"}};
   line.option({.name = "--view", .value = choice_placeholder(choice_names(views)), .help = "what a 3D picture shows",
-               .default_shown = o.view, .set = [&](const std::string& v) { o.view = choice_value(v, views); }});
+               .default_shown = "both (shapes: projection)", .set = [&](const std::string& v) { o.view = choice_value(v, views); }});
   line.option({.name = "--contact-tolerance", .value = "X",
                .help = "relative gap of a contact",
                .default_shown = "the packing file's metrics.contact_tolerance, else the rule from its metrics.reduced_pressure, "
@@ -85,6 +87,10 @@ json panel_of(const Packing& packing, double contact_tolerance, const std::strin
                 {"box", packing.box},   {"positions", positions}, {"radii", packing.radii},
                 {"contacts", contacts}, {"rattler", network.rattler}};
   if (o.colour_by) add_colouring(panel, *o.colour_by, packing, document, network);
+  if (!packing.shape.is_sphere() && packing.dimension == 3 && o.view && *o.view != "projection")
+    throw ValidationError("--view " + *o.view + ": " + shape_kind_name(packing.shape.kind) +
+                          " particles are drawn as seen along z only (--view projection)");
+  add_shape_outlines(panel, packing);
   return panel;
 }
 
@@ -124,7 +130,7 @@ json enumeration_panels(const json& document, const RenderOptions& o) {
 json render_spec(const RenderOptions& o) {
   const PackingFormat format = o.from ? *o.from : packing_format_of_path(o.input);
   const std::string name = fs::path(o.input).filename().string();
-  json spec = {{"view", o.view}, {"title", name}};
+  json spec = {{"view", o.view.value_or("both")}, {"title", name}};
   if (format != PackingFormat::json) {
     ImportedPacking imported = import_packing(o.input, format, {});
     spec["panels"] = json::array({panel_of(imported.packing, tolerance_of(json::object(), o.contact_tolerance), "", o, json::object())});
