@@ -140,6 +140,8 @@ TEST_CASE("ellipses: side by side, end to end and T contacts at known distances"
   CHECK(ellipse.overlap(Vec<2>(5 - 1e-12, 0), r, 0, r, 0));
   CHECK(ellipse.overlap(Vec<2>(0, 2 - 1e-12), r, 0, r, 0));
   CHECK(ellipse.axis(kPi / 2).isApprox(Vec<2>(0, 1)));
+  CHECK(ellipse.contact_scale(Vec<2>(0, 0), r, 0, r, 1) == 0);  // coincident centres
+  CHECK(ellipse.surface_gap(Vec<2>(0, 0), r, 0, r, 1) == -2 * r);
   CHECK(ellipse.bounding_radius(2) == 5);
   testing::RandomPairs random(61);
   for (int k = 0; k < 200; ++k) {

@@ -25,14 +25,27 @@ def values(array):
     return np.array([np.nan if v is None else v for v in array], dtype=float)
 
 
-def plot_contacts(section, axes):
-    p_z = section["P_z"]
+def plot_p_z(p_z, axes):
     z = values(p_z["z"])
     axes.bar(z - 0.2, values(p_z["all"]), width=0.4, label="all particles")
     axes.bar(z + 0.2, values(p_z["backbone"]), width=0.4, label="backbone (rattlers removed)")
     axes.set_xlabel("contacts z")
     axes.set_ylabel("P(z)")
+    axes.legend()
+
+
+def plot_contacts(section, axes):
+    plot_p_z(section["P_z"], axes)
     axes.set_title(f"C* = {section['C_star']:.4f}, rattlers {section['rattler_fraction']:.2%}")
+
+
+def plot_shapes(section, axes):
+    plot_p_z(section["P_z"], axes)
+    z, s = section["backbone_coordination"], section["nematic"]["S"]
+    axes.axvline(section["isostatic_coordination"], color="grey", ls=":", label="2 d_f")
+    axes.set_title(f"{section['shape']['type']} {section['shape']['aspect']:g}: backbone z = "
+                   f"{'-' if z is None else format(z, '.4f')}, rattlers {section['rattler_fraction']:.2%}, "
+                   f"S = {'-' if s is None else format(s, '.3f')}", fontsize="small")
     axes.legend()
 
 
@@ -148,6 +161,7 @@ def plot_triclinic(section, axes):
 # (section, the part of it the plot needs or None, file, function)
 PLOTS = [
     ("contacts", None, "contacts_P_z.png", plot_contacts),
+    ("shapes", None, "shapes_P_z.png", plot_shapes),
     ("radial", None, "radial_g.png", plot_g),
     ("radial", None, "radial_Z.png", plot_z),
     ("radial", "g_z", "radial_g_z.png", plot_g_z),

@@ -120,7 +120,7 @@ CoordinationStatistics compute_coordination_statistics(const Packing& packing, c
 
   double rattler_volume = 0;
   for (std::size_t p = 0; p < n; ++p)
-    if (s.rattler[p]) rattler_volume += ball_volume(packing.dimension, packing.radii[p]);
+    if (s.rattler[p]) rattler_volume += particle_volume(packing.shape, packing.dimension, packing.radii[p]);
   s.packing_fraction = packing.packing_fraction();
   s.rattler_packing_fraction = rattler_volume / packing.boundary.container_volume(packing.box);  // nu's denominator
   s.backbone_packing_fraction = s.packing_fraction - s.rattler_packing_fraction;

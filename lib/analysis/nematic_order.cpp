@@ -43,6 +43,7 @@ void NematicOrder::compute(int dimension, const std::vector<double>& axes) {
   if (axes.size() % dimension != 0)
     throw std::invalid_argument("nematic order: " + std::to_string(axes.size()) + " axis values are not a multiple of " +
                                 std::to_string(dimension));
+  axes_ = axes;
   const std::size_t count = axes.size() / dimension;
   const int d = dimension;
   Eigen::MatrixXd q = Eigen::MatrixXd::Zero(d, d);

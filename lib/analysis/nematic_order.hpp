@@ -21,10 +21,11 @@ class NematicOrder {
   const std::vector<double>& director() const { return director_; }    // unit; its largest component > 0
   const std::vector<double>& tensor() const { return tensor_; }        // Q, d x d, row-major
   const std::vector<double>& eigenvalues() const { return eigenvalues_; }  // of Q, ascending
+  const std::vector<double>& axes() const { return axes_; }  // the long axes, dimension values per particle
 
  private:
   double order_ = 0;
-  std::vector<double> director_, tensor_, eigenvalues_;
+  std::vector<double> director_, tensor_, eigenvalues_, axes_;
 };
 
 }  // namespace hardpack

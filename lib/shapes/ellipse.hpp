@@ -11,7 +11,7 @@
 //     h(n) = sqrt(n^T Sigma n) the support function, by golden-section search from the contact normal
 //     M^-1 d at the Perram-Wertheim maximum (where the objective is already (sqrt(F) - 1)(h_i + h_j) > 0,
 //     and unimodal on the set where it exceeds that); when overlapping, |d| (1 - 1 / sqrt(F)), minus the
-//     overlap along the centre line (at least the penetration depth).
+//     overlap along the centre line (at least the penetration depth); -(r_i + r_j) for coincident centres.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -112,6 +112,7 @@ inline double Ellipse::surface_gap(const Vec<2>& separation, double r_i, const O
   const Eigen::Matrix2d sigma_i = shape_matrix(r_i, o_i), sigma_j = shape_matrix(r_j, o_j);
   const Maximum contact = contact_function(separation, sigma_i, sigma_j, r_i / (r_i + r_j));
   const double scale = std::sqrt(contact.value);
+  if (!(scale > 0)) return -(r_i + r_j);  // coincident centres
   if (!(scale > 1)) return separation.norm() * (1 - 1 / scale);
   const auto gap_along = [&](double angle) {
     const Vec<2> n(std::cos(angle), std::sin(angle));

@@ -56,6 +56,8 @@ struct AnalyzeOptions {
   double margin = 4;
   double profile_bin = 0.1;
   bool wall_options_given = false;  // --margin or --profile-bin: refused for a periodic packing
+  // Options of the sections that assume spheres, as given: refused for a packing of another shape.
+  std::vector<std::string> sphere_options_given;
 };
 
 // The jamming certificate, computed once for the sections that read it (certify, forces); empty,
@@ -131,6 +133,7 @@ SectionReport analyze_certify(const AnalysisInput& input);
 SectionReport analyze_forces(const AnalysisInput& input);
 SectionReport analyze_subsets(const AnalysisInput& input);
 SectionReport analyze_walls(const AnalysisInput& input);
+SectionReport analyze_shapes(const AnalysisInput& input);
 
 // The sections that assume a periodic box (their normalisations, images or programs): skipped,
 // saying so, for a packing with walls or a container.

@@ -1,5 +1,6 @@
 // hardpack analyze: a packing in, its structure out (contacts, fabric, radial structure, bond order,
-// Voronoi cells, triclinic cells, equation of state), as JSON, CSV tables and plots.
+// Voronoi cells, triclinic cells, equation of state; for non-spherical particles the shapes section),
+// as JSON, CSV tables and plots.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -44,7 +45,7 @@ constexpr Section sections[] = {{"contacts", analyze_contacts}, {"fabric", analy
                                 {"voronoi", analyze_voronoi},   {"triclinic", analyze_triclinic},
                                 {"eos", analyze_equation_of_state},   {"certify", analyze_certify},
                                 {"forces", analyze_forces},         {"subsets", analyze_subsets},
-                                {"walls", analyze_walls}};
+                                {"walls", analyze_walls},   {"shapes", analyze_shapes}};
 // The sections that read the radical tessellation (computed once for all of them).
 constexpr const char* tessellation_users[] = {"order", "voronoi", "triclinic", "subsets"};
 
@@ -199,6 +200,9 @@ AnalyzeOptions parse(const Arguments& args) {
       !selected(o, "triclinic"))
     throw ValidationError("--margin: does not apply: --only leaves out order, walls, voronoi and triclinic");
   o.wall_options_given = line.given("--margin") || line.given("--profile-bin");
+  for (const auto& [option, section] : section_options)
+    if (line.given(option)) o.sphere_options_given.push_back(option);
+  if (line.given("--rattlers")) o.sphere_options_given.push_back("--rattlers");
   return o;
 }
 
@@ -255,6 +259,17 @@ PackingInput read_packing_input(const AnalyzeOptions& options, const std::string
   }
   if (options.wall_options_given && in.packing.boundary.fully_periodic(in.packing.dimension))
     throw ValidationError(path + ": --margin, --profile-bin: do not apply: the packing has no walls or container");
+  if (!in.packing.shape.is_sphere()) {
+    const std::string shape = std::string("shape \"") + shape_kind_name(in.packing.shape.kind) + "\"";
+    if (!in.packing.boundary.fully_periodic(in.packing.dimension))
+      throw ValidationError(path + ": particles of " + shape + " with walls or a container: not supported (their wall contacts are for spheres only)");
+    if (!options.sphere_options_given.empty()) {
+      std::string given;
+      for (const std::string& option : options.sphere_options_given) given += (given.empty() ? "" : ", ") + option;
+      throw ValidationError(path + ": " + given + ": do not apply: the packing's particles have " + shape +
+                            ", for which only the shapes section runs");
+    }
+  }
   in.tolerance = choose_contact_tolerance(
       in.document, options.gap_tolerance > 0 ? std::optional<double>(options.gap_tolerance) : std::nullopt, "--gap-tolerance");
   const double tolerance = in.tolerance.value;
@@ -296,7 +311,10 @@ json analyze_packing(const AnalyzeOptions& options, const std::string& path, std
   const VoronoiResult* voronoi = nullptr;
   std::string tessellation_failure;
   const bool walled = !packing.boundary.fully_periodic(packing.dimension);
-  if (tessellation_needed(options)) {
+  // Every section but "shapes" assumes spheres: a packing of another shape skips them, and their
+  // tessellation and certificate.
+  const bool shaped = !packing.shape.is_sphere();
+  if (tessellation_needed(options) && !shaped) {
     clock = std::chrono::steady_clock::now();
     try {
       voronoi = &tessellator.compute(packing);
@@ -308,8 +326,8 @@ json analyze_packing(const AnalyzeOptions& options, const std::string& path, std
   // One certificate for the sections that read it; "forces" and "subsets" read a file's own
   // contact_forces, or its overlaps, instead (protocols/packing_forces.hpp).
   SharedCertificate certificate;
-  if (selected(options, "certify") || ((selected(options, "forces") || selected(options, "subsets")) &&
-                                              force_source(packing, document, tolerance) == ForceSource::certificate)) {
+  if (!shaped && (selected(options, "certify") || ((selected(options, "forces") || selected(options, "subsets")) &&
+                                                         force_source(packing, document, tolerance) == ForceSource::certificate))) {
     clock = std::chrono::steady_clock::now();
     certificate = shared_certificate(options, packing, network);
     timings["certificate"] = seconds_since(clock);
@@ -331,11 +349,22 @@ json analyze_packing(const AnalyzeOptions& options, const std::string& path, std
     skipped[name] = reason;
     warn(name + ": skipped: " + reason);
   };
+  // One warning for all the sections a packing of another shape than spheres skips.
+  const std::string sphere_only_note = std::string("assumes spheres; the packing's particles have shape \"") +
+                                       shape_kind_name(packing.shape.kind) + "\" (the shapes section describes them)";
+  std::string sphere_sections_skipped;
   for (const Section& section : sections) {
     if (!selected(options, section.name)) continue;
     const std::string name = section.name;
     // Only a packing with walls has a walls section, unless --only asks for it.
     if (name == "walls" && !walled && options.only.empty()) continue;
+    // Only a packing of non-spherical particles has a shapes section, unless --only asks for it.
+    if (name == "shapes" && !shaped && options.only.empty()) continue;
+    if (shaped && name != "shapes") {
+      skipped[name] = sphere_only_note;
+      sphere_sections_skipped += (sphere_sections_skipped.empty() ? "" : ", ") + name;
+      continue;
+    }
     if (walled && std::ranges::find(periodic_only_sections, name) != std::end(periodic_only_sections)) {
       skip(name, "assumes a periodic box; the packing has walls or a container (not yet supported)");
       continue;
@@ -361,6 +390,7 @@ json analyze_packing(const AnalyzeOptions& options, const std::string& path, std
     }
     timings[section.name] = seconds_since(clock);
   }
+  if (!sphere_sections_skipped.empty()) warn(sphere_sections_skipped + ": skipped: " + sphere_only_note);
   analysis["skipped"] = skipped;
   analysis["warnings"] = warnings;
   analysis["timings_seconds"] = timings;
