@@ -18,24 +18,6 @@ using namespace hardpack;
 
 namespace {
 
-// A simple lattice of aligned particles n per axis with the given spacings, every orientation q
-// (one value in 2D, four in 3D); particles start at half a spacing from the origin.
-Packing aligned_lattice(int dimension, ParticleShape shape, const std::vector<double>& spacing, int n,
-                        const std::vector<double>& orientation, double radius = 1) {
-  Packing packing;
-  packing.dimension = dimension;
-  packing.shape = shape;
-  for (int a = 0; a < dimension; ++a) packing.box.push_back(spacing[a] * n);
-  const int count = dimension == 2 ? n * n : n * n * n;
-  for (int k = 0; k < count; ++k) {
-    int rest = k;
-    for (int a = 0; a < dimension; ++a, rest /= n) packing.positions.push_back((rest % n + 0.5) * spacing[a]);
-    packing.radii.push_back(radius);
-    packing.orientations.insert(packing.orientations.end(), orientation.begin(), orientation.end());
-  }
-  return packing;
-}
-
 // Every pair image (x_j + shift - x_i for shifts of -1, 0, 1 box lengths per axis) with relative
 // surface gap below the tolerance, O(N^2): no cell list, no cutoff.
 template <int Dim>
@@ -64,7 +46,7 @@ std::set<std::tuple<std::uint32_t, std::uint32_t, long>> all_pairs_contacts(cons
 TEST_CASE("shape contacts: touching ellipses on a lattice have 4 contacts each, below 2 d_f = 6") {
   const double aspect = 1.8;
   // End to end along x (2 aspect r), side by side along y (2 r).
-  const Packing packing = aligned_lattice(2, {ShapeKind::ellipse, aspect}, {2 * aspect, 2}, 6, {0});
+  const Packing packing = testing::aligned_lattice(2, {ShapeKind::ellipse, aspect}, {2 * aspect, 2}, 6, {0});
   const ContactNetwork network = compute_contact_network(packing, {.gap_tolerance = 1e-9});
   CHECK(network.contacts.size() == 2 * packing.size());
   for (const int z : network.coordination) CHECK(z == 4);
@@ -75,13 +57,13 @@ TEST_CASE("shape contacts: touching ellipses on a lattice have 4 contacts each, 
   for (const Contact& c : network.contacts) CHECK(std::abs(c.gap) < 1e-14);
 
   // Rows apart by a relative gap 1e-6 along y: each keeps its 2 end-to-end contacts and is a rattler.
-  Packing apart = aligned_lattice(2, {ShapeKind::ellipse, aspect}, {2 * aspect, 2 * (1 + 1e-6)}, 6, {0});
+  Packing apart = testing::aligned_lattice(2, {ShapeKind::ellipse, aspect}, {2 * aspect, 2 * (1 + 1e-6)}, 6, {0});
   const ContactNetwork loose = compute_contact_network(apart, {.gap_tolerance = 1e-9});
   CHECK(loose.contacts.size() == apart.size());
   CHECK(loose.rattlers == apart.size());
   // Turned by 90 degrees the same lattice overlaps along y (long axes 2 apart), one pair per particle,
   // and comes apart along x (widths 2 r, 2 aspect r apart).
-  Packing turned = aligned_lattice(2, {ShapeKind::ellipse, aspect}, {2 * aspect, 2}, 6, {std::numbers::pi / 2});
+  Packing turned = testing::aligned_lattice(2, {ShapeKind::ellipse, aspect}, {2 * aspect, 2}, 6, {std::numbers::pi / 2});
   CHECK(find_overlaps(turned, 1e-9).size() == turned.size());
   CHECK(compute_contact_network(turned, {.gap_tolerance = 1e-9}).contacts.size() == turned.size());
 }
@@ -95,13 +77,13 @@ TEST_CASE("shape contacts: spherocylinders and dimers on lattices, 6 contacts ea
     CAPTURE(shape.aspect);
     // Along z the particles touch end to end: length 2 aspect r (spherocylinder), 2 (1 + aspect) r (dimer).
     const double length = shape.kind == ShapeKind::spherocylinder ? 2 * shape.aspect : 2 * (1 + shape.aspect);
-    const Packing packing = aligned_lattice(3, shape, {2, 2, length}, 4, q, 1);
+    const Packing packing = testing::aligned_lattice(3, shape, {2, 2, length}, 4, q, 1);
     const ContactNetwork network = compute_contact_network(packing, {.gap_tolerance = 1e-9});
     for (const int z : network.coordination) CHECK(z == 6);
     CHECK(network.rattlers == 0);  // 6 = d_f + 1
     CHECK(network.isostatic_contacts == 5 * packing.size() - 3 + 1);
     // Stretched along z by a relative gap 1e-6: 4 contacts each, all rattlers (fewer than 6).
-    const Packing stretched = aligned_lattice(3, shape, {2, 2, length * (1 + 1e-6)}, 4, q, 1);
+    const Packing stretched = testing::aligned_lattice(3, shape, {2, 2, length * (1 + 1e-6)}, 4, q, 1);
     const ContactNetwork loose = compute_contact_network(stretched, {.gap_tolerance = 1e-9});
     for (const int z : loose.coordination) CHECK(z == 4);
     CHECK(loose.rattlers == stretched.size());
@@ -149,7 +131,7 @@ TEST_CASE("shape contacts: random packings against an all-pairs, all-images sear
 }
 
 TEST_CASE("shape contacts: refused with walls or mismatched orientations; spheres keep their relative gaps") {
-  Packing packing = aligned_lattice(2, {ShapeKind::ellipse, 1.5}, {3, 2}, 3, {0});
+  Packing packing = testing::aligned_lattice(2, {ShapeKind::ellipse, 1.5}, {3, 2}, 3, {0});
   packing.orientations.pop_back();
   CHECK_THROWS_AS(compute_contact_network(packing, {}), std::invalid_argument);
   packing.orientations.push_back(0);
@@ -157,7 +139,7 @@ TEST_CASE("shape contacts: refused with walls or mismatched orientations; sphere
   CHECK_THROWS_AS(compute_contact_network(packing, {}), std::invalid_argument);
 
   // Spheres: the same lattice as disks of radius 1, touching along y only.
-  Packing disks = aligned_lattice(2, {}, {3, 2}, 3, {});
+  Packing disks = testing::aligned_lattice(2, {}, {3, 2}, 3, {});
   const ContactNetwork network = compute_contact_network(disks, {.gap_tolerance = 1e-9});
   CHECK(network.contacts.size() == disks.size());
   CHECK(network.rattlers == disks.size());  // 2 contacts < d + 1 = 3

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include <boost/random/normal_distribution.hpp>
 #include <boost/random/uniform_real_distribution.hpp>
 #include <Eigen/Geometry>
 
+#include "core/packing.hpp"
 #include "core/vector.hpp"
 #include "shapes/orientation.hpp"
 
@@ -62,6 +64,24 @@ ShapePair<Dim> random_pair(RandomPairs& random, double reach) {
   p.o_j = random.orientation<Dim>();
   p.separation = random.uniform(0.2, 2.5) * reach * random.direction<Dim>();
   return p;
+}
+
+// A simple lattice of n^d aligned particles of one radius with the given spacings, each with the
+// same orientation values (one angle in 2D, a quaternion w, x, y, z in 3D), half a spacing from the origin.
+inline Packing aligned_lattice(int dimension, ParticleShape shape, const std::vector<double>& spacing, int n,
+                               const std::vector<double>& orientation, double radius = 1) {
+  Packing packing;
+  packing.dimension = dimension;
+  packing.shape = shape;
+  for (int a = 0; a < dimension; ++a) packing.box.push_back(spacing[a] * n);
+  const int count = dimension == 2 ? n * n : n * n * n;
+  for (int k = 0; k < count; ++k) {
+    int rest = k;
+    for (int a = 0; a < dimension; ++a, rest /= n) packing.positions.push_back((rest % n + 0.5) * spacing[a]);
+    packing.radii.push_back(radius);
+    packing.orientations.insert(packing.orientations.end(), orientation.begin(), orientation.end());
+  }
+  return packing;
 }
 
 // The rotation taking the body long axis (z) to the unit vector u.
