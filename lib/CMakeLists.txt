@@ -31,7 +31,9 @@ target_link_libraries(hardpack_revision PUBLIC hardpack_base)
 target_link_libraries(hardpack_core PUBLIC hardpack_revision)
 hardpack_subsystem(scene DEPENDS hardpack_core)
 hardpack_subsystem(io DEPENDS hardpack_scene)
-hardpack_subsystem(analysis DEPENDS hardpack_core)
+# Particle shapes: their pair rules (contact scale, overlap, surface gap) and the dispatch on a ParticleShape.
+hardpack_subsystem(shapes DEPENDS hardpack_core)
+hardpack_subsystem(analysis DEPENDS hardpack_core hardpack_shapes)
 hardpack_subsystem(edmd DEPENDS hardpack_scene)
 hardpack_subsystem(interop DEPENDS hardpack_io hardpack_analysis)
 # CGAL's headers are heavy: only the voronoi folder includes them.
@@ -48,7 +50,7 @@ target_include_directories(hardpack_certify PUBLIC ${CHOLMOD_INCLUDE_DIR})
 # Exact jamming by sequential linear programming, on the certificate's LP pieces.
 hardpack_subsystem(jamming DEPENDS hardpack_certify)
 hardpack_subsystem(ls DEPENDS hardpack_edmd hardpack_analysis hardpack_io hardpack_jamming)
-hardpack_subsystem(mc DEPENDS hardpack_scene hardpack_analysis hardpack_jamming)
+hardpack_subsystem(mc DEPENDS hardpack_scene hardpack_shapes hardpack_analysis hardpack_jamming)
 # Soft spheres: energy minimisation, jamming onset and compression above it, on the analyses' pair search.
 hardpack_subsystem(soft DEPENDS hardpack_analysis)
 # The one entry point from a scene to a packing (protocols/make_packing.hpp), with the packing

@@ -18,6 +18,9 @@ void validate_enumeration_scene(const Scene& scene) {
   if (scene.protocol == Scene::ProtocolKind::soft && scene.soft.gravity > 0)
     throw ValidationError("protocol.gravity: enumeration needs the soft protocol's jamming onset; under gravity it runs one "
                           "minimisation instead");
+  if (!scene.shape.is_sphere())
+    throw ValidationError(std::string("particles.shape: enumeration classifies packings of spheres; got \"") +
+                          shape_kind_name(scene.shape.kind) + "\"");
   if (scene.count < enumeration_min_particles || scene.count > enumeration_max_particles)
     throw ValidationError("particles.count: enumeration needs " + std::to_string(enumeration_min_particles) + " to " +
                           std::to_string(enumeration_max_particles) + " particles, got " + std::to_string(scene.count));
