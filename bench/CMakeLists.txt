@@ -5,6 +5,8 @@ file(GLOB HARDPACK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_library(hardpack_bench STATIC ${HARDPACK_BENCH_SOURCES})
 target_include_directories(hardpack_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hardpack_bench PUBLIC hardpack_protocols hardpack_voronoi hardpack_enumeration hardpack_interop)
+# As the engine's protocol files (lib/CMakeLists.txt): the engine benchmark times the same code.
+set_source_files_properties(engine_benchmark.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 # Radical Voronoi against Voro++ (Debian voro++-dev), a separate program: ./bench_voronoi [N] [radius_ratio]
 # [repeats]. It computes the Voro++ cells with the Voronoi tests' helpers (tests/test_voronoi_*.hpp).

@@ -1,5 +1,5 @@
-// The deposition benchmark (hardpack bench deposition): one deposition, then the periodic NVE baseline
-// of the engine benchmark at the same N, both timed in this run (a benchmark, not a test).
+// The deposition benchmark (hardpack bench deposition): one deposition between two runs of the periodic
+// NVE baseline of the engine benchmark at the same N, all timed in this run (a benchmark, not a test).
 #include "deposition_benchmark.hpp"
 
 #include <cmath>
@@ -41,7 +41,10 @@ void print_deposition_benchmark(std::size_t particles) {
   std::printf("hardpack %s (%s) bench deposition: 3D monodisperse spheres, e = %g, g = 1, one thread, CPU time\n\n",
               HARDPACK_VERSION, build_git_revision(), restitution);
   print_header({"N", "box (<d>)", "settled", "CPU s", "collisions", "wall contacts", "collisions/CPU s", "bulk phi",
-                "periodic NVE phi=0.5 collisions/CPU s", "deposition / NVE"});
+                "periodic NVE phi=0.5 collisions/CPU s", "deposition / NVE", "NVE after / before"});
+  // The NVE row before and after the deposition: their ratio says whether the machine's speed held
+  // during the run (within 2 %: the deposition / NVE ratio is then this build's, not the machine's).
+  const double baseline_before = periodic_nve_collisions_per_second(particles, false);
   const double started = thread_cpu_seconds();
   double next_report = started + progress_every;
   const DepositionResult d = run_deposition(deposition_scene(particles, side), [&](const DepositionProgress& p) {
@@ -53,13 +56,15 @@ void print_deposition_benchmark(std::size_t particles) {
                  p.kinetic_energy_per_particle, p.highest);
   });
   const double rate = static_cast<double>(d.collisions) / d.seconds;
-  const double baseline = periodic_nve_collisions_per_second(particles, false);
+  const double baseline_after = periodic_nve_collisions_per_second(particles, false);
+  const double baseline = std::sqrt(baseline_before * baseline_after);
   print_row({std::to_string(particles), format_number("%.2f", side) + " x " + format_number("%.2f", side) + " x " +
                                             format_number("%g", box_height),
              d.settled ? "yes" : "no", format_number("%.1f", d.seconds), std::to_string(d.collisions),
              std::to_string(d.wall_contacts), format_number("%.3g", rate),
              format_number("%.4f", d.bulk_packing_fraction) + " (" + std::to_string(d.bulk_particles) + ")",
-             format_number("%.3g", baseline), format_number("%.3f", rate / baseline)});
+             format_number("%.3g", baseline_before) + " / " + format_number("%.3g", baseline_after),
+             format_number("%.3f", rate / baseline), format_number("%.3f", baseline_after / baseline_before)});
 }
 
 }  // namespace hardpack::bench

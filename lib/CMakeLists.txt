@@ -56,6 +56,11 @@ hardpack_subsystem(soft DEPENDS hardpack_analysis)
 # contact_forces, its overlaps, or its certificate's).
 hardpack_subsystem(protocols DEPENDS hardpack_ls hardpack_mc hardpack_soft hardpack_io hardpack_certify hardpack_interop)
 hardpack_subsystem(enumeration DEPENDS hardpack_protocols)
+# The files that instantiate the event-driven engine (lib/edmd) compile its square roots without the
+# errno path (sqrt of a negative number is never taken there): the same results, 1-2 % faster
+# (docs/engine.md). bench/CMakeLists.txt does the same for the engine benchmark.
+set(HARDPACK_ENGINE_SOURCES ls/ls_protocol.cpp protocols/deposition_run.cpp)
+set_source_files_properties(${HARDPACK_ENGINE_SOURCES} PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 # Everything, for the CLI.
 add_library(hardpack INTERFACE)

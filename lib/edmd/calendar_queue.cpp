@@ -1,5 +1,6 @@
 #include "edmd/calendar_queue.hpp"
 
+#include <algorithm>
 #include <bit>
 
 namespace hardpack {
@@ -15,44 +16,33 @@ void CalendarQueue::reset(std::size_t particles, double bucket_width, std::size_
   pending_ = 0;
   inverse_width_ = 1.0 / bucket_width;
   current_ = 0;
+  crowd_limit_ = crowded_heap;
 }
 
-std::int64_t CalendarQueue::bucket_of(double time) const {
-  const double b = std::floor(time * inverse_width_);
-  // Far-future times (and infinity is excluded by the caller) are clamped: they live in the overflow.
-  return b < 4.0e18 ? static_cast<std::int64_t>(b) : std::int64_t{4'000'000'000'000'000'000};
-}
-
-void CalendarQueue::insert(std::uint32_t i, double time) {
-  Entry& e = entries_[i];
-  e.time = time;
-  if (!(time < std::numeric_limits<double>::infinity())) {
-    where_[i] = Where::nowhere;
-    return;
+void CalendarQueue::narrow_if_crowded() {
+  double earliest = entries_[heap_.front()].time, latest = earliest;
+  for (const std::uint32_t i : heap_) latest = std::max(latest, entries_[i].time);
+  const double width = 1.0 / inverse_width_;
+  // Events of one instant are not split by any width; else about 4 events per bucket, at least
+  // halving the width and at most 64-fold in one step.
+  if (latest > earliest) {
+    const double target = 4.0 * (latest - earliest) / static_cast<double>(heap_.size());
+    const double narrower = std::clamp(target, width / 64, width / 2);
+    std::vector<std::uint32_t> pending;
+    pending.reserve(pending_);
+    for (std::uint32_t i = 0; i < where_.size(); ++i)
+      if (where_[i] != Where::nowhere) pending.push_back(i);
+    heap_.clear();
+    std::fill(bucket_heads_.begin(), bucket_heads_.end(), none);
+    overflow_head_ = none;
+    pending_ = 0;
+    inverse_width_ = 1.0 / narrower;
+    current_ = bucket_of(earliest);  // the earliest pending event's bucket: nothing is earlier
+    for (const std::uint32_t i : pending) insert(i, entries_[i].time);
   }
-  ++pending_;
-  const std::int64_t bucket = bucket_of(time);
-  if (bucket <= current_) {
-    heap_push(i);
-  } else if (bucket - current_ < static_cast<std::int64_t>(bucket_heads_.size())) {
-    where_[i] = Where::bucket;
-    push_list(bucket_heads_[static_cast<std::uint64_t>(bucket) & mask_], i);
-  } else {
-    where_[i] = Where::overflow;
-    push_list(overflow_head_, i);
-  }
-}
-
-void CalendarQueue::remove(std::uint32_t i) {
-  const Entry& e = entries_[i];
-  switch (where_[i]) {
-    case Where::nowhere: return;
-    case Where::heap: heap_remove(i); break;
-    case Where::bucket: unlink_list(bucket_heads_[static_cast<std::uint64_t>(bucket_of(e.time)) & mask_], i); break;
-    case Where::overflow: unlink_list(overflow_head_, i); break;
-  }
-  where_[i] = Where::nowhere;
-  --pending_;
+  // A heap that stays crowded (one instant, or a width already fine) is looked at again only once
+  // it has doubled, so the scan stays rare.
+  crowd_limit_ = std::max(crowded_heap, 2 * heap_.size());
 }
 
 std::uint32_t CalendarQueue::next() {
@@ -79,22 +69,10 @@ std::uint32_t CalendarQueue::next() {
       i = following;
     }
   }
+  if (heap_.size() > crowd_limit_) narrow_if_crowded();
   return heap_.front();
 }
 
-void CalendarQueue::push_list(std::uint32_t& head, std::uint32_t i) {
-  Entry& e = entries_[i];
-  e.prev = none;
-  e.next = head;
-  if (head != none) entries_[head].prev = i;
-  head = i;
-}
-
-void CalendarQueue::unlink_list(std::uint32_t& head, std::uint32_t i) {
-  Entry& e = entries_[i];
-  if (e.prev != none) entries_[e.prev].next = e.next; else head = e.next;
-  if (e.next != none) entries_[e.next].prev = e.prev;
-}
 
 void CalendarQueue::heap_push(std::uint32_t i) {
   where_[i] = Where::heap;

@@ -6,6 +6,9 @@
 // of the next `bucket_count` buckets sit, unsorted, in per-bucket doubly linked lists; later ones in
 // an overflow list that is re-filed once per turn of the calendar. With w chosen so that a bucket holds
 // a few events, insertion, removal and extraction of the minimum are O(1) on average, independent of N.
+// When the current bucket's heap grows past 64 events (the events came closer in time since w was
+// chosen: a deposit settling), w narrows to about 4 events per bucket and every event is re-filed.
+// Events leave in the order of (time, index) whatever w is, so w never changes a trajectory.
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -65,6 +68,8 @@ class CalendarQueue {
     return ta < tb || (ta == tb && a < b);  // ties broken by index: the order never depends on history
   }
   std::int64_t bucket_of(double time) const;
+  void narrow_if_crowded();
+  static constexpr std::size_t crowded_heap = 64;
 
   std::vector<Entry> entries_;
   std::vector<Where> where_;  // the bucket itself is recomputed from the time: no need to store it
@@ -75,6 +80,60 @@ class CalendarQueue {
   double inverse_width_ = 1.0;
   std::int64_t current_ = 0;  // absolute index of the bucket the heap holds
   std::uint64_t mask_ = 0;
+  std::size_t crowd_limit_ = crowded_heap;  // the heap size at which narrow_if_crowded() looks again
 };
+
+// The per-event operations, inline: update() runs on every event (one or two per collision).
+inline std::int64_t CalendarQueue::bucket_of(double time) const {
+  const double b = std::floor(time * inverse_width_);
+  // Far-future times (and infinity is excluded by the caller) are clamped: they live in the overflow.
+  return b < 4.0e18 ? static_cast<std::int64_t>(b) : std::int64_t{4'000'000'000'000'000'000};
+}
+
+inline void CalendarQueue::insert(std::uint32_t i, double time) {
+  Entry& e = entries_[i];
+  e.time = time;
+  if (!(time < std::numeric_limits<double>::infinity())) {
+    where_[i] = Where::nowhere;
+    return;
+  }
+  ++pending_;
+  const std::int64_t bucket = bucket_of(time);
+  if (bucket <= current_) {
+    heap_push(i);
+  } else if (bucket - current_ < static_cast<std::int64_t>(bucket_heads_.size())) {
+    where_[i] = Where::bucket;
+    push_list(bucket_heads_[static_cast<std::uint64_t>(bucket) & mask_], i);
+  } else {
+    where_[i] = Where::overflow;
+    push_list(overflow_head_, i);
+  }
+}
+
+inline void CalendarQueue::remove(std::uint32_t i) {
+  const Entry& e = entries_[i];
+  switch (where_[i]) {
+    case Where::nowhere: return;
+    case Where::heap: heap_remove(i); break;
+    case Where::bucket: unlink_list(bucket_heads_[static_cast<std::uint64_t>(bucket_of(e.time)) & mask_], i); break;
+    case Where::overflow: unlink_list(overflow_head_, i); break;
+  }
+  where_[i] = Where::nowhere;
+  --pending_;
+}
+
+inline void CalendarQueue::push_list(std::uint32_t& head, std::uint32_t i) {
+  Entry& e = entries_[i];
+  e.prev = none;
+  e.next = head;
+  if (head != none) entries_[head].prev = i;
+  head = i;
+}
+
+inline void CalendarQueue::unlink_list(std::uint32_t& head, std::uint32_t i) {
+  Entry& e = entries_[i];
+  if (e.prev != none) entries_[e.prev].next = e.next; else head = e.next;
+  if (e.next != none) entries_[e.next].prev = e.prev;
+}
 
 }  // namespace hardpack
