@@ -129,9 +129,9 @@ void check_resume(const Scene& scene) {
 }  // namespace
 
 TEST_CASE("LS in a cylinder of radius 8 diameters periodic along z: no overlap or penetration, the bulk phi inside") {
-  // N = 2000 monodisperse at growth rate 0.03 to p = 1e10, finish slow_compression (the walled
-  // default); the periodic run of the same protocol beside it. The container's radius is set in
-  // initial diameters so that it is ~8 final ones (the diameters grow by (0.64 / 0.3)^(1/3) = 1.29).
+  // N = 2000 monodisperse at growth rate 0.03 to p = 1e10, finish slow_compression; the periodic
+  // run of the same protocol beside it. The container's radius is set in initial diameters so that
+  // it is ~8 final ones (the diameters grow by (0.64 / 0.3)^(1/3) = 1.29).
   const auto start = std::chrono::steady_clock::now();
   const std::string protocol =
       R"("protocol": {"type": "ls", "growth_rate": 0.03, "stop": {"reduced_pressure": 1e10}, "finish": "slow_compression"})";

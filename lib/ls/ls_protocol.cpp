@@ -258,7 +258,7 @@ class LsRun {
   }
 
   void compress_window() {
-    const double rate = protocol_.finish == JammingFinish::slow_compression
+    const double rate = compresses_slowly(protocol_.finish, scene_.boundary.container.has_value())
                             ? finish_.growth_rate(protocol_.growth_rate, state_.reduced_pressure)
                             : protocol_.growth_rate;
     auto& md = engine(growing_, LinearGrowth{state_.scale, rate});

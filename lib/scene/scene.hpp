@@ -46,12 +46,16 @@ enum class JammingFinish { none, slow_compression, linear_programming };
 // slow_compression: the programs grow faster than N (3D, CPU: N = 1000 6 s, N = 2000 104 s, N = 1e4
 // more than 6 minutes for the first program alone).
 inline constexpr std::size_t linear_programming_finish_up_to = 2000;
-// The default finish of an ls scene of `count` particles. The programs take planar walls and containers
-// as fixed constraints (jamming/sequential_lp_jamming.hpp), but a container's curved wall makes them
-// converge slowly (measured: 3D N = 2000 in a cylinder from LS at p = 1e12, 81 programs in 17 min with
-// the growth still 3e-7), so with a container (`has_container`) the default is slow_compression at
-// every size; linear_programming stays available.
-JammingFinish default_jamming_finish(std::size_t count, bool has_container);
+// The default finish of an ls scene of `count` particles, in any boundary (the programs take walls and
+// containers as fixed constraints, jamming/sequential_lp_jamming.hpp).
+JammingFinish default_jamming_finish(std::size_t count);
+// Whether the compression slows down past its finish pressure (ls/jamming_finish.hpp): for
+// slow_compression, and for linear_programming in a container (`has_container`). The programs take
+// walls and containers as fixed constraints (jamming/sequential_lp_jamming.hpp); from a packing the
+// fast compression left in a container they have far to go (3D N = 500 in a cylinder from p = 1e12:
+// growth 7.3e-4 over 107 programs; N = 2000: 81 programs in 17 min, the growth still 3e-7), from the
+// slow compression's packing they close the last contacts (N = 500: 37 programs, 11 s, growth 2.7e-7).
+bool compresses_slowly(JammingFinish finish, bool has_container);
 // The finish's name in scene files: "none", "slow_compression", "linear_programming".
 std::string jamming_finish_name(JammingFinish finish);
 

@@ -85,8 +85,12 @@ StopCriteria read_stop(const ObjectReader& reader) {
 
 }  // namespace
 
-JammingFinish default_jamming_finish(std::size_t count, bool has_container) {
-  return !has_container && count <= linear_programming_finish_up_to ? JammingFinish::linear_programming : JammingFinish::slow_compression;
+JammingFinish default_jamming_finish(std::size_t count) {
+  return count <= linear_programming_finish_up_to ? JammingFinish::linear_programming : JammingFinish::slow_compression;
+}
+
+bool compresses_slowly(JammingFinish finish, bool has_container) {
+  return finish == JammingFinish::slow_compression || (finish == JammingFinish::linear_programming && has_container);
 }
 
 double max_nve_packing_fraction(int dimension) { return dimension == 2 ? 0.7 : 0.54; }
@@ -103,7 +107,7 @@ double default_initial_packing_fraction(int dimension) {
   return dimension == 2 ? default_ls_initial_packing_fraction_2d : LsProtocol{}.initial_packing_fraction;
 }
 
-LsProtocol read_ls(const ObjectReader& reader, int dimension, std::size_t count, bool has_container) {
+LsProtocol read_ls(const ObjectReader& reader, int dimension, std::size_t count) {
   // equilibration_time 0: scene files written before NVE was its own protocol carry it in every LS scene.
   reader.allow_only(
       {"type", "initial_packing_fraction", "growth_rate", "rescale_period", "equilibration_time", "stop", "finish"});
@@ -119,7 +123,7 @@ LsProtocol read_ls(const ObjectReader& reader, int dimension, std::size_t count,
   ls.growth_rate = reader.number("growth_rate", above(0)).value_or(ls.growth_rate);
   ls.rescale_period = reader.number("rescale_period", above(0)).value_or(ls.rescale_period);
   ls.stop = read_stop(reader.object_or_empty("stop"));
-  ls.finish = reader.name("finish", scene_names::finishes).value_or(default_jamming_finish(count, has_container));
+  ls.finish = reader.name("finish", scene_names::finishes).value_or(default_jamming_finish(count));
   if (expected_ls_collisions(count, ls) > max_expected_ls_collisions)
     fail(reader.path_of("growth_rate"),
          "too slow: the compression would take about " + format_bound(expected_ls_collisions(count, ls)) +
@@ -273,7 +277,7 @@ void read_protocol(const ObjectReader& reader, Scene& scene) {
   else if (scene.protocol == Scene::ProtocolKind::nve) growth_rate = nullptr;
   switch (scene.protocol) {
     case Scene::ProtocolKind::ls:
-      scene.ls = read_ls(reader, scene.dimension, scene.count, scene.boundary.container.has_value());
+      scene.ls = read_ls(reader, scene.dimension, scene.count);
       break;
     case Scene::ProtocolKind::nve:
       scene.nve = growth_rate ? read_nve_as_ls(reader, scene.dimension) : read_nve(reader, scene.dimension);
