@@ -1,7 +1,8 @@
 // The LS and NVE protocols in walls and containers: a cylinder periodic along its axis jammed by LS
-// with no overlap and no particle through the wall by an independent O(N^2) check, the packing
-// fraction of its inner region (4 diameters from the wall) that of the periodic packing of the same
-// protocol and rate, and a lower one at the wall; a 2D box walled along y and a sphere jammed too; the
+// to p = 1e12 and the exact finish, certified jammed with the wall as a fixed body, with no overlap
+// and no particle through the wall by an independent O(N^2) check, the packing fraction of its inner
+// region (4 diameters from the wall) that of the periodic packing of the same compression, and a
+// lower one at the wall; a 2D box walled along y and a sphere jammed too; the
 // wall pressure of an elastic gas: N kT / V when dilute, the virial pressure when dense; walled runs
 // interrupted and resumed bit for bit; bad scenes refused through the CLI with exit 2, naming the key.
 #include <doctest/doctest.h>
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/wall_profiles.hpp"
+#include "certify/jamming_certificate.hpp"
 #include "core/interrupt.hpp"
 #include "ls/ls_protocol.hpp"
 #include "scene/scene.hpp"
@@ -128,17 +130,19 @@ void check_resume(const Scene& scene) {
 
 }  // namespace
 
-TEST_CASE("LS in a cylinder of radius 8 diameters periodic along z: no overlap or penetration, the bulk phi inside") {
-  // N = 2000 monodisperse at growth rate 0.03 to p = 1e10, finish slow_compression; the periodic
-  // run of the same protocol beside it. The container's radius is set in initial diameters so that
-  // it is ~8 final ones (the diameters grow by (0.64 / 0.3)^(1/3) = 1.29).
+TEST_CASE("LS in a cylinder of radius 8 diameters periodic along z: certified jammed, no overlap or penetration, the bulk phi inside") {
+  // N = 2000 monodisperse at growth rate 0.03 to p = 1e12, finish linear_programming (the default):
+  // in a container the compression slows down past p = 100 as slow_compression's does, then the
+  // programs close the last contacts. Beside it the periodic run of the same compression
+  // (slow_compression; the programs after it change phi by ~1e-6). The container's radius is set in
+  // initial diameters so that it is ~8 final ones (the diameters grow by (0.64 / 0.3)^(1/3) = 1.29).
   const auto start = std::chrono::steady_clock::now();
-  const std::string protocol =
-      R"("protocol": {"type": "ls", "growth_rate": 0.03, "stop": {"reduced_pressure": 1e10}, "finish": "slow_compression"})";
   const LsResult walled = run(R"({"dimension": 3, "seed": 1, "particles": {"count": 2000},
-    "container": {"type": "cylinder", "axis": "z", "radius": 10.3}, )" + protocol + "}");
+    "container": {"type": "cylinder", "axis": "z", "radius": 10.3},
+    "protocol": {"type": "ls", "growth_rate": 0.03, "stop": {"reduced_pressure": 1e12}}})");
   const double walled_seconds = seconds_since(start);
-  const LsResult periodic = run(R"({"dimension": 3, "seed": 1, "particles": {"count": 2000}, )" + protocol + "}");
+  const LsResult periodic = run(R"({"dimension": 3, "seed": 1, "particles": {"count": 2000},
+    "protocol": {"type": "ls", "growth_rate": 0.03, "stop": {"reduced_pressure": 1e12}, "finish": "slow_compression"}})");
   const Packing& p = walled.packing;
   REQUIRE(p.boundary.container);
   const double d = mean_diameter(p);
@@ -171,7 +175,23 @@ TEST_CASE("LS in a cylinder of radius 8 diameters periodic along z: no overlap o
           << ", wall p " << *walled.wall_pressure << "; " << walled.collisions << " collisions, " << walled_seconds
           << " s walled, " << seconds_since(start) << " s both");
   CHECK(walled.stop_reason == "reduced_pressure");
-  CHECK(walled.finish == "slow_compression");
+  CHECK(walled.finish == "linear_programming");
+  CHECK(walled.finish_converged);
+  // Certified with the wall as a fixed body: balanced and rigid, with at least the isostatic count
+  // less one (the free rigid motions, translation along z and rotation about it, removed); a few
+  // more contacts may close carrying no force (a program's optimum is a vertex; measured: 2 more).
+  JammingCertificateOptions certificate;
+  certificate.contact_tolerance = sequential_lp_contact_tolerance;
+  const JammingCertificate c = certify_jamming(p, certificate);
+  const std::size_t contacts = c.network.backbone_contacts + c.network.backbone_wall_contacts;
+  MESSAGE("finish: " << walled.finish_programs << " programs, " << walled.finish_seconds << " s, growth " << walled.finish_growth
+          << "; certificate " << c.verdict_text << " (" << c.collective_method << "), " << c.network.backbone_contacts
+          << " pairs + " << c.network.backbone_wall_contacts << " wall contacts, isostatic " << c.network.isostatic_contacts
+          << ", " << c.network.rattlers << " rattlers");
+  CHECK(c.verdict == JammingVerdict::jammed);
+  CHECK(c.network.isostatic_contacts == 3 * c.network.backbone_particles - 2 + 1);
+  CHECK(contacts + 1 >= c.network.isostatic_contacts);
+  CHECK(contacts <= c.network.isostatic_contacts + 5);
   CHECK(radius_in_diameters == doctest::Approx(8).epsilon(0.02));
   CHECK(smallest_gap<3>(p) >= -1e-10);
   CHECK(deepest_penetration(p) <= 1e-9);
