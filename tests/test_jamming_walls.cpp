@@ -235,7 +235,7 @@ TEST_CASE("gravity settling: disks in a walled box come to rest, every weight ba
       }
     }
     for (std::size_t i = 0; i < q.size(); ++i) {
-      CHECK(std::abs(net[i][0]) < 1e-8);
+      CHECK(std::abs(net[i][0]) <= 2 * gravity_settling_lateral_cost);  // across gravity: to the lateral cost
       CHECK(net[i][1] == doctest::Approx(q.radii[i] * q.radii[i] / mean_weight).epsilon(1e-8));
     }
     // The floor carries every weight: the total is N mean weights.

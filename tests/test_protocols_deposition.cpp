@@ -15,39 +15,13 @@
 #include "core/validation_error.hpp"
 #include "protocols/make_packing.hpp"
 #include "scene/scene.hpp"
+#include "support/deposition_checks.hpp"
 
 using namespace hardpack;
 using nlohmann::json;
+using namespace hardpack::testing;
 
 namespace {
-
-// Smallest relative gap over all pairs, nearest images along the periodic axes only (own arithmetic).
-double smallest_pair_gap(const Packing& p) {
-  double smallest = 1e300;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::size_t j = i + 1; j < p.size(); ++j) {
-      double squared = 0;
-      for (int a = 0; a < p.dimension; ++a) {
-        double d = p.position(j)[a] - p.position(i)[a];
-        if (p.boundary.periodic[a]) d -= p.box[a] * std::round(d / p.box[a]);
-        squared += d * d;
-      }
-      smallest = std::min(smallest, std::sqrt(squared) / (p.radii[i] + p.radii[j]) - 1);
-    }
-  return smallest;
-}
-
-// Largest penetration of a planar wall, relative to the radius (positive: through it).
-double deepest_wall_penetration(const Packing& p) {
-  double deepest = -1e300;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (int a = 0; a < p.dimension; ++a) {
-      if (p.boundary.periodic[a]) continue;
-      const double x = p.position(i)[a], r = p.radii[i];
-      deepest = std::max({deepest, (r - x) / r, (x + r - p.box[a]) / r});
-    }
-  return deepest;
-}
 
 const DepositionResult& deposition_of(const PackingRun& run) { return std::get<DepositionResult>(run.result); }
 
@@ -90,19 +64,9 @@ TEST_CASE("a few disks deposited in a walled box rest on something below them, a
   CHECK(deepest_wall_penetration(d.packing) <= 1e-10);
   // A disk at rest under gravity has a contact below its centre: the floor, or a disk lower than it.
   const Packing& p = d.packing;
-  const double tolerance = d.contact_tolerance;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double* x = p.position(i);
-    bool supported = x[1] / p.radii[i] - 1 < tolerance;
-    for (std::size_t j = 0; j < p.size() && !supported; ++j) {
-      if (j == i) continue;
-      const double* y = p.position(j);
-      const double distance = std::hypot(y[0] - x[0], y[1] - x[1]);
-      supported = y[1] < x[1] && distance / (p.radii[i] + p.radii[j]) - 1 < tolerance;
-    }
-    INFO("disk " << i << " at height " << x[1] << ", radius " << p.radii[i] << ", floor gap " << x[1] / p.radii[i] - 1
-         << ", tolerance " << tolerance);
-    CHECK(supported);
+    INFO("disk " << i << " at height " << p.position(i)[1] << ", radius " << p.radii[i] << ", tolerance " << d.contact_tolerance);
+    CHECK(supported_from_below(p, i, d.contact_tolerance));
   }
 }
 

@@ -20,6 +20,7 @@ constexpr double largest_step = 0.5;     // in mean diameters
 struct SettlingStep {
   std::vector<double> displacement;  // dx, particle-major
   double largest_fall = 0;           // max_i of -dx_i,down / D
+  double largest_move = 0;           // max_i,a of |dx_i,a| / D
   std::vector<BackbonePair> rows;
   std::vector<double> duals;         // per pair row, in units of the mean weight
 };
@@ -47,6 +48,16 @@ SettlingStep solve_settling_step(const Packing& packing, double bound, const std
     if (step.rows[k].curvature > 0)
       add_container_curvature(lp, static_cast<int>(k), step.rows[k], static_cast<int>(step.rows[k].i) * d,
                               packing.boundary, d, bound);
+  // The lateral cost: t_ia >= |y_ia| along the axes across gravity, t_ia in the objective.
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a + 1 < d; ++a) {
+      const int y = static_cast<int>(i) * d + a, t = lp.add_column(0, 1, gravity_settling_lateral_cost);
+      for (const double sign : {1.0, -1.0}) {
+        const int row = lp.add_row(-lp_infinity, 0);
+        lp.add_entry(row, y, sign);
+        lp.add_entry(row, t, -1);
+      }
+    }
   auto model = make_clp_model(lp);
   model->dual();
   throw_if_interrupted("gravity settling");
@@ -57,6 +68,7 @@ SettlingStep solve_settling_step(const Packing& packing, double bound, const std
   for (std::size_t c = 0; c < step.displacement.size(); ++c) {
     step.displacement[c] = y[c] * bound;
     if (static_cast<int>(c % d) == d - 1) step.largest_fall = std::max(step.largest_fall, -y[c]);
+    step.largest_move = std::max(step.largest_move, std::abs(y[c]));
   }
   step.duals.assign(dual, dual + step.rows.size());
   return step;
@@ -100,7 +112,8 @@ GravitySettling settle_under_gravity(const Packing& start, const GravitySettling
   const double mean_diameter = packing.mean_diameter();
   std::vector<double> weight(packing.size());
   double total = 0;
-  for (std::size_t i = 0; i < weight.size(); ++i) total += weight[i] = std::pow(packing.radii[i], d);
+  for (std::size_t i = 0; i < weight.size(); ++i)
+    total += weight[i] = options.masses == SettlingMasses::equal ? 1.0 : std::pow(packing.radii[i], d);
   for (double& w : weight) w /= total / static_cast<double>(weight.size());
   double bound = options.initial_step * mean_diameter;
   while (result.programs < options.max_programs) {
@@ -111,13 +124,14 @@ GravitySettling settle_under_gravity(const Packing& start, const GravitySettling
     double fraction = 1;
     Packing moved;
     while (fraction > 1e-6 && !overlap_free(packing, step, fraction, moved)) fraction /= 2;
+    if (!(fraction > 1e-6)) break;  // no overlap-free step (an overlapping start): not converged
     double decrease = 0;
     for (std::size_t i = 0; i < packing.size(); ++i) decrease -= weight[i] * fraction * step.displacement[i * d + d - 1];
-    if (fraction > 1e-6) packing = std::move(moved);
+    packing = std::move(moved);
     result.energy_decrease += decrease / mean_diameter;
     result.converged = decrease < options.energy_tolerance * mean_diameter * static_cast<double>(packing.size());
     if (result.converged) break;
-    if (fraction < 1 || step.largest_fall < 0.5) {
+    if (fraction < 1 || step.largest_move < 0.5) {
       bound = std::max(bound / 2, smallest_step * mean_diameter);
     } else if (step.largest_fall == 1) {
       bound = std::min(2 * bound, largest_step * mean_diameter);  // a free fall: longer steps

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/random.hpp"
+#include "protocols/packing_forces.hpp"
 
 namespace hardpack {
 
@@ -101,6 +102,16 @@ PackingRun deposition_run(const Scene& scene, const ProtocolHooks& hooks) {
                    {"bulk_margin", deposition_bulk_margin},
                    {"bulk_particles", result.bulk_particles},
                    {"bulk_packing_fraction", number_or_null(result.bulk_packing_fraction)}}}};
+  if (scene.deposition.batches > 1) run.metrics["deposition"]["batches_poured"] = result.batches_poured;
+  if (const auto& compaction = result.compaction) {
+    run.metrics["deposition"]["final_compaction"] = {
+        {"programs", compaction->programs},
+        {"converged", compaction->converged},
+        {"energy_decrease_per_particle", compaction->energy_decrease_per_particle},
+        {"bulk_packing_fraction_before", number_or_null(compaction->bulk_packing_fraction_before)},
+        {"force_unit", "m g, the weight of one particle"}};
+    run.members = protocol_force_members(result.packing, compaction->contacts, compaction->forces);
+  }
   run.timings["deposition_seconds"] = result.seconds;
   if (result.interrupted) run.interrupted_during = "deposition";
   return run;

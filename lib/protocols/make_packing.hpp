@@ -48,6 +48,9 @@ struct PackingRun {
   // output unit gives them bit for bit.
   nlohmann::json metrics = nlohmann::json::object();
   nlohmann::json timings = nlohmann::json::object();  // seconds of the run's phases, for the provenance
+  // Further top-level members of the packing document: a compacted deposition's contact_forces and
+  // wall_forces (protocols/packing_forces.hpp reads them).
+  nlohmann::json members = nlohmann::json::object();
   // The phase an interrupt stopped ("start", "compress", "linear_programming", "equilibrate",
   // "measure", "mc_growth", "deposition"); empty when the run finished.
   std::string interrupted_during;

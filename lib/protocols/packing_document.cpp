@@ -23,6 +23,7 @@ RunDocument packing_document(const Scene& scene, const PackingRun& run, const Pa
   report.metrics.update(run.metrics);
   nlohmann::json document = packing_to_json_in_unit(packing, scene.output.length_unit);
   document["scene"] = scene_to_json(scene);
+  document.update(run.members);
   nlohmann::json certify_seconds;
   const auto stage = [&](const std::string& phase) {
     document["metrics"] = report.metrics;

@@ -4,7 +4,8 @@
 //
 // The forces come from the first of these that the document has:
 //   contact_forces  its "contact_forces" member (imported from a soft-contact simulation by convert
-//                   --contact-forces), in the simulation's force unit;
+//                   --contact-forces, in the simulation's force unit; or written by a protocol that
+//                   computed them, protocol_force_members), with its "wall_forces" member when it has one;
 //   overlaps        pairs that overlap by more than the contact tolerance (find_overlaps: a soft
 //                   packing imported without its forces), each given force 1: they count (Z_m, as
 //                   Hanifpour et al. count overlaps in tomography), their forces are unknown;
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/force_network.hpp"
+#include "certify/backbone_pairs.hpp"
 #include "certify/jamming_certificate.hpp"
 #include "core/packing.hpp"
 
@@ -44,10 +46,21 @@ class ForcesUnavailable : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The document members of forces a protocol computed (a compacted deposition's, in weights m g):
+// "contact_forces", the pairs [i, j, |f|] (interop/contact_forces.hpp's format), and "wall_forces",
+// [i, wall, |f|] with the wall's id (core/boundary.hpp), of the rows whose force exceeds 1e-12 (the
+// solver's zero).
+nlohmann::json protocol_force_members(const Packing& packing, const std::vector<BackbonePair>& rows, const std::vector<double>& forces);
+
+// The "wall_forces" member back, each wall's lever r_i times the unit vector to it
+// (Boundary::wall_contacts). Throws ValidationError naming the entry (wall_forces[k]): a particle index
+// out of range, a wall the packing does not have, |f| not finite and > 0.
+std::vector<WallForceVector> wall_force_vectors_from_json(const nlohmann::json& member, const Packing& packing);
+
 struct PackingForces {
   std::vector<ContactForceVector> contacts;
   ForceSource source;
-  std::vector<WallForceVector> walls;  // certificate source, packings with walls: its wall contacts
+  std::vector<WallForceVector> walls;  // packings with walls: the certificate's wall contacts, or the wall_forces member
 };
 
 // The forces of the rule's source. Throws ForcesUnavailable (certificate source: none, or its forces

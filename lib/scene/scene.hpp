@@ -136,6 +136,11 @@ struct DepositionProtocol {
   double elastic_within = 1e-3;          // TC model: t_c, in sqrt(<d>/g); >= 0
   double settled_kinetic_energy = 1e-4;  // per particle, in m g <d>; > 0
   std::uint64_t collisions = 0;          // budget over the run (pairs and walls); 0: 1e5 per particle
+  // Insertion in batches (deposition_run.hpp): 1 inserts every particle at once in the whole box;
+  // K > 1 (at most N) pours K batches, each into the region between the deposit's top and the
+  // ceiling, settled before the next.
+  std::uint64_t batches = 1;
+  bool final_compaction = false;  // settle_under_gravity once settled (jamming/gravity_settling.hpp)
 };
 
 enum class QueueKind { calendar, heap };

@@ -255,7 +255,8 @@ SoftProtocol read_soft(const ObjectReader& reader) {
 }
 
 DepositionProtocol read_deposition(const ObjectReader& reader) {
-  reader.allow_only({"type", "gravity", "restitution", "elastic_within", "settled_kinetic_energy", "collisions"});
+  reader.allow_only({"type", "gravity", "restitution", "elastic_within", "settled_kinetic_energy", "collisions", "batches",
+                     "final_compaction"});
   DepositionProtocol deposition;
   deposition.gravity = reader.number("gravity", above(0)).value_or(deposition.gravity);
   deposition.restitution = reader.number("restitution", open_interval(0, 1)).value_or(deposition.restitution);
@@ -263,6 +264,11 @@ DepositionProtocol read_deposition(const ObjectReader& reader) {
   deposition.settled_kinetic_energy =
       reader.number("settled_kinetic_energy", above(0)).value_or(deposition.settled_kinetic_energy);
   deposition.collisions = reader.integer("collisions", 0).value_or(deposition.collisions);
+  deposition.batches = reader.integer("batches", 1).value_or(deposition.batches);
+  if (const json* compaction = reader.find("final_compaction")) {
+    if (!compaction->is_boolean()) fail(reader.path_of("final_compaction"), "must be true or false", *compaction);
+    deposition.final_compaction = compaction->get<bool>();
+  }
   return deposition;
 }
 
@@ -349,6 +355,9 @@ void check_deposition_box(const Scene& scene) {
       container && (container->shape != Container::Shape::cylinder || container->axis != down))
     throw ValidationError(std::string("container: a deposition's container must be a cylinder along ") + axis +
                           " (the direction of gravity)");
+  if (scene.deposition.batches > scene.count)
+    fail("protocol.batches", "must be at most particles.count, " + std::to_string(scene.count) + " (batches of at least one particle)",
+         scene.deposition.batches);
 }
 
 void check_initial_packing_fraction(const ObjectReader& root, const Scene& scene) {

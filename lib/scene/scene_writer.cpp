@@ -104,6 +104,8 @@ json protocol_to_json(const Scene& scene) {
       out["elastic_within"] = deposition.elastic_within;
       out["settled_kinetic_energy"] = deposition.settled_kinetic_energy;
       out["collisions"] = deposition.collisions;
+      out["batches"] = deposition.batches;
+      out["final_compaction"] = deposition.final_compaction;
       break;
     }
   }

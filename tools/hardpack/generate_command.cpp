@@ -113,9 +113,12 @@ class RunProgressLine {
 
   void show(const DepositionProgress& p) {
     if (!line_.due()) return;
-    char text[256];
-    std::snprintf(text, sizeof text, "deposition t %.4g  KE/N %.3e (settled below %.1e)  highest %.3g  collisions %.4g  wall %.4g",
-                  p.time, p.kinetic_energy_per_particle, scene_.deposition.settled_kinetic_energy, p.highest,
+    char text[256], batch[64] = "";
+    if (p.batches > 1)
+      std::snprintf(batch, sizeof batch, "batch %llu/%llu  ", static_cast<unsigned long long>(p.batch),
+                    static_cast<unsigned long long>(p.batches));
+    std::snprintf(text, sizeof text, "deposition %st %.4g  KE/N %.3e (settled below %.1e)  highest %.3g  collisions %.4g  wall %.4g",
+                  batch, p.time, p.kinetic_energy_per_particle, scene_.deposition.settled_kinetic_energy, p.highest,
                   static_cast<double>(p.collisions), static_cast<double>(p.wall_contacts));
     line_.show(text);
   }
@@ -219,6 +222,10 @@ void print_summary(const Scene& scene, const PackingRun& run, const ContactNetwo
                  deposition->settled ? "settled" : "NOT settled (collision budget spent)", deposition->time,
                  deposition->kinetic_energy_per_particle, backbone.c_str(), deposition->bulk_packing_fraction,
                  deposition->bulk_particles, static_cast<double>(deposition->collisions + deposition->wall_contacts), wall);
+    if (const auto& compaction = deposition->compaction)
+      std::fprintf(stderr, "final compaction: %s in %d programs, potential energy lowered by %.3e m g <d> per particle, bulk phi %.4f before\n",
+                   compaction->converged ? "converged" : "NOT converged", compaction->programs,
+                   compaction->energy_decrease_per_particle, compaction->bulk_packing_fraction_before);
     return;
   }
   const LsResult& ls = std::get<LsResult>(run.result);
