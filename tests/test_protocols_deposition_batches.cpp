@@ -20,6 +20,7 @@
 #include "io/packing_json.hpp"
 #include "jamming/gravity_settling.hpp"
 #include "protocols/make_packing.hpp"
+#include "scene/initial_conditions.hpp"
 #include "scene/scene.hpp"
 #include "support/cli_analysis.hpp"
 #include "support/deposition_checks.hpp"
@@ -104,7 +105,7 @@ TEST_CASE("batches: bad values and a box too short for a batch are refused, nami
   // at 0.6 of the box's area, above random insertion's 0.5 in 2D).
   Scene scene = parse_scene(json::parse(head + R"("batches": 2}})"));
   double area = 0;
-  for (const double r : make_packing(parse_scene(json::parse(head + R"("batches": 2}})"))).packing().radii) area += M_PI * r * r;
+  for (const double r : make_relative_radii(scene)) area += M_PI * r * r;
   scene.lengths = {4, area / 2 / 0.6 / 4};
   try {
     make_packing(scene);
@@ -176,4 +177,21 @@ TEST_CASE("hardpack analyze --only forces reads a compacted deposit's contact an
   CHECK(a["forces"]["source"] == "contact_forces");
   CHECK(a["forces"]["force_bearing_contacts"].get<std::size_t>() <= written["contact_forces"].size() + written["wall_forces"].size());
   CHECK(a["forces"]["force_bearing_contacts"].get<std::size_t>() >= written["contact_forces"].size() / 2);
+}
+
+TEST_CASE("the examples: 150 spheres poured in 3 batches into a walled box and compacted, 12 disks compacted") {
+  for (const char* name : {"deposition-walled-box-3d-batches.json", "deposition-2d-disks-compacted.json"}) {
+    const Scene scene = load_scene(std::string(HARDPACK_SOURCE_DIR "/data/scenes/") + name);
+    const PackingRun run = make_packing(scene);
+    const DepositionResult& d = deposition_of(run);
+    INFO(name);
+    CHECK(d.settled);
+    CHECK(d.batches_poured == scene.deposition.batches);
+    REQUIRE(d.compaction);
+    CHECK(d.compaction->converged);
+    CHECK(d.compaction->energy_decrease_per_particle > 0);
+    CHECK(d.packing.size() == scene.count);
+    CHECK(smallest_pair_gap(d.packing) >= -1e-10);
+    CHECK(deepest_wall_penetration(d.packing) <= 1e-10);
+  }
 }
