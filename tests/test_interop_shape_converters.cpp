@@ -53,7 +53,10 @@ Packing grid_packing(int dimension, ParticleShape shape, int per_side, std::uint
       continue;
     }
     double q[4], norm = 0;
-    for (double& c : q) norm += (c = 2 * unit(engine) - 1) * c;
+    for (double& c : q) {
+      c = 2 * unit(engine) - 1;
+      norm += c * c;
+    }
     for (double c : q) packing.orientations.push_back(c / std::sqrt(norm));
   }
   return packing;

@@ -60,7 +60,10 @@ Packing shaped_packing(int dimension, ParticleShape shape, std::size_t count, st
       continue;
     }
     double q[4], norm = 0;
-    for (double& c : q) norm += (c = 2 * unit(engine) - 1) * c;
+    for (double& c : q) {
+      c = 2 * unit(engine) - 1;
+      norm += c * c;
+    }
     for (double c : q) packing.orientations.push_back(c / std::sqrt(norm));
   }
   return packing;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "core/cpu_time.hpp"
 #include "core/geometry.hpp"
@@ -132,11 +134,20 @@ SettleOutcome settle(const Scene& scene, const Packing& start, std::uint64_t bat
   // bouncing particle has wall contacts only.
   const double window = 1 / std::sqrt(protocol.gravity);
   SettleOutcome outcome;
+  std::uint64_t events_before = 0;
+  double time_before = -1;
   for (;;) {
     md.run(n, md.now() + window);
     const std::uint64_t events = pour.collisions + pour.wall_contacts + md.collisions() + md.wall_contacts();
     double kinetic = 0;
     for (const Vector& u : md.velocities()) kinetic += 0.5 * u.squaredNorm();
+    // A window without an event or a time step, or a kinetic energy that is not a number, would
+    // repeat for ever: report it instead of looping.
+    if (!std::isfinite(kinetic) || (events == events_before && !(md.now() > time_before)))
+      throw std::runtime_error("deposition: the engine stopped advancing at t = " + std::to_string(pour.time + md.now()) +
+                               " (kinetic energy " + std::to_string(kinetic) + ")");
+    events_before = events;
+    time_before = md.now();
     result.kinetic_energy_per_particle = kinetic / (static_cast<double>(n) * protocol.gravity);
     if (progress) {
       double highest = 0;

@@ -53,7 +53,7 @@ struct PackingRun {
   nlohmann::json members = nlohmann::json::object();
   // The phase an interrupt stopped ("start", "compress", "linear_programming", "equilibrate",
   // "measure", "mc_growth", "deposition"); empty when the run finished.
-  std::string interrupted_during;
+  std::string interrupted_during{};
   // The protocol makes a jammed packing of hard particles (ls, mc), so the jamming certificate applies
   // to it; an nve run's packing is an equilibrium fluid, a soft one overlaps (certify it shrunk to
   // contact, docs/soft.md).
