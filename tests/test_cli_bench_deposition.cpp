@@ -42,12 +42,13 @@ TEST_CASE("bench deposition --particles 200 settles, with a bulk phi of a poured
   MESSAGE(text);
   const std::string row = text.substr(text.find("| 200 |"));
   const std::vector<std::string> cells = cells_of(row.substr(0, row.find('\n')));
-  REQUIRE(cells.size() == 10);
+  REQUIRE(cells.size() == 11);
   CHECK(cells[2] == "yes");
   CHECK(std::stod(cells[4]) > 200);  // collisions
   CHECK(std::stod(cells[5]) > 0);    // wall contacts: the floor
   const double bulk = std::stod(cells[7]);
   CHECK(bulk > 0.55);
   CHECK(bulk < M_PI / std::sqrt(18.0));
-  CHECK(std::stod(cells[8]) > 0);    // the NVE baseline
+  CHECK(std::stod(cells[8]) > 0);    // the NVE baseline, before (/ after)
+  CHECK(std::stod(cells[10]) > 0);   // NVE after / before: the same-run drift
 }

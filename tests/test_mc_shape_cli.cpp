@@ -39,6 +39,8 @@ TEST_CASE("the example ellipse scene: same seed, same packing; the file holds th
   CHECK(a.at("particles").at("orientations").size() == 200);
   CHECK(a.at("metrics").contains("rotation_acceptance"));
   CHECK_FALSE(a.at("metrics").contains("jamming_certificate"));
+  // Ellipses have d_f = 3 (two translations, one rotation): isostatic at z = 2 d_f = 6, not 2 d.
+  CHECK(a.at("metrics").at("coordination").at("isostatic_value").get<double>() == 6.0);
   // Bidisperse 1:1.4 ellipses of aspect 1.5 after 2000 iterations: a dense disordered packing.
   CHECK(a.at("metrics").at("packing_fraction").get<double>() > 0.7);
   CHECK(a.at("metrics").at("packing_fraction").get<double>() < 0.92);

@@ -77,7 +77,7 @@ PackingReport report_packing(const Packing& packing, double gap_tolerance) {
       {"coordination",
        {{"mean", net.mean_coordination},
         {"backbone", finite_or_null(net.backbone_coordination)},
-        {"isostatic_value", 2.0 * d},
+        {"isostatic_value", 2.0 * degrees_of_freedom(packing.shape, d)},  // 2 d_f: 2 d for spheres
         {"frictional_isostatic_value", d + 1.0}}},
       {"isostatic", isostaticity_to_json(net, d, !packing.boundary.fully_periodic(d))}};
   if (!packing.boundary.fully_periodic(d)) report.metrics["wall_contacts"] = net.wall_contacts.size();
